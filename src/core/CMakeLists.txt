@@ -1,0 +1,26 @@
+# lodestone_core: everything that computes, in plain C++20 with Eigen and SQLite only. No Qt: the
+# Qt include directories are never on this target's path, so a Qt include fails to compile
+# (tests/core/CMakeLists.txt proves it with a probe build that must fail).
+add_library(lodestone_core STATIC
+  field/field_components.cpp
+  field/raw_sample.cpp
+  field/field_raster.cpp
+  field/colormap.cpp
+  fingerprint/fingerprint.cpp
+  fingerprint/fingerprint_db.cpp
+  fingerprint/measurement_model.cpp
+  fingerprint/localizer.cpp
+  fingerprint/evaluation.cpp
+  fingerprint/db_builder.cpp
+  fingerprint/field_statistics.cpp
+  survey/geometry.cpp
+  survey/site.cpp
+  survey/walk.cpp
+  survey/project.cpp
+  sim/demo_site.cpp
+)
+# core/io is listed in its own file (its owner adds readers and writers there).
+include(io/sources.cmake)
+target_include_directories(lodestone_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lodestone_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE lodestone_flags)
+set_target_properties(lodestone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

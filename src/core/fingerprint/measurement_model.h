@@ -1,0 +1,41 @@
+// The paper's Algorithm 1 (Sec. III-A) with the corrected Gaussian kernel
+// p = exp(-(z - z_db)^2 / (2 sigma^2)), multiplied over the chosen components and evaluated in the
+// log domain so that no reading (1e6 uT, NaN) can produce an all-zero or NaN posterior.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "fingerprint/fingerprint_db.h"
+
+namespace lodestone {
+
+struct MeasurementModelParams {
+  ComponentSet components = ComponentSet::F;
+  double sigma_ut = 2.0;  // paper, Sec. III-A: max std reported 2 m from an elevator
+};
+
+class MeasurementModel {
+ public:
+  MeasurementModel(const FingerprintDb& db, MeasurementModelParams params);
+
+  const std::vector<Component>& components() const { return comps_; }
+  const MeasurementModelParams& params() const { return params_; }
+  const FingerprintDb& db() const { return db_; }
+
+  // log p(z | x_i) for every fingerprint i (up to a constant), written into out (resized).
+  // Throws std::invalid_argument when the reading lacks a chosen component (NaN) or sigma <= 0.
+  void log_likelihood(const ComponentValues& z, std::vector<double>& out) const;
+
+  // Normalised posterior weights (uniform prior) over the candidates; candidates with mask[i] ==
+  // false get weight 0. Returns the index of the maximum. The weights sum to 1.
+  size_t posterior(const ComponentValues& z, std::vector<double>& weights,
+                   const std::vector<char>* mask = nullptr) const;
+
+ private:
+  const FingerprintDb& db_;
+  MeasurementModelParams params_;
+  std::vector<Component> comps_;
+};
+
+}  // namespace lodestone

@@ -1,0 +1,53 @@
+// The built-in demo site: a synthetic house of about 14 x 16 m that behaves like the paper's
+// suburban house (Sec. II-B, Tables VII-VIII): Earth field 48.7 uT at 66.4 deg inclination,
+// distortions from steel modelled as magnetic dipoles (a stove, beams, radiators, speakers), grid
+// fingerprints at 1 m with 0.5 uT sensor noise (Table III), an outdoor strip, and walks through it.
+// Everything is deterministic from the seed.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "survey/project.h"
+
+namespace lodestone {
+
+struct Dipole {
+  Point2 position;
+  double height_m = 0.0;     // below (negative) or above the sensor plane
+  Vec3 moment;               // A m^2, world frame (x east-ish = site x, y = site y, z up)
+};
+
+// The true field of the synthetic building at any point, in the world frame (z up), uT.
+class DemoField {
+ public:
+  explicit DemoField(std::uint64_t seed = 1);
+  Vec3 field_at(const Point2& p) const;   // world frame, at sensor height
+  const std::vector<Dipole>& dipoles() const { return dipoles_; }
+  static Vec3 earth_field();              // 48.7 uT, inclination 66.4 deg, declination 0 deg 19'
+
+ private:
+  std::vector<Dipole> dipoles_;
+};
+
+struct DemoOptions {
+  std::uint64_t seed = 1;
+  double cell_m = 1.0;          // paper: 1 m spacing
+  int samples_per_cell = 200;   // paper: 200 samples per static measurement
+  double noise_ut = 0.5;        // Table III: sensor std about 0.5 uT
+  bool keep_raw_samples = true;
+  int walk_count = 2;
+  double walk_rate_hz = 10.0;
+};
+
+// The house site (rooms, obstacles, a rendered floor plan image as PNG bytes are left to the
+// caller: plan.width_px/height_px/metres_per_pixel are set, image empty) with grid fingerprints,
+// plus a second site "Street" with the outdoor strip (Table VIII).
+Project make_demo_project(const DemoOptions& options = {});
+// Only the house site.
+SiteData make_demo_house(const DemoOptions& options = {});
+// A walk through the house with waypoints at every turn and accelerometer for tilt compensation.
+Walk make_demo_walk(const DemoField& field, const Site& site, std::uint64_t seed, double rate_hz,
+                    double noise_ut);
+
+}  // namespace lodestone

@@ -1,0 +1,22 @@
+# Test suites mirror src/: core (GoogleTest), models and app (QtTest, offscreen), cli.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where tests find the real datasets (../shared/datasets from the project root).
+get_filename_component(LODESTONE_DATASETS "${PROJECT_SOURCE_DIR}/../shared/datasets" ABSOLUTE)
+
+# lodestone_gtest(NAME SOURCES...) : a GoogleTest program linked to the core, its tests registered.
+function(lodestone_gtest name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE LODESTONE_DATASETS="${LODESTONE_DATASETS}"
+                             LODESTONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Unit)
+endfunction()
+
+add_subdirectory(core)
+if(LODESTONE_BUILD_GUI)
+  add_subdirectory(models)
+  add_subdirectory(app)
+  add_subdirectory(cli)
+endif()
