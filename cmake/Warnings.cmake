@@ -2,6 +2,11 @@
 # so third-party code found by find_package is not affected).
 add_library(lodestone_flags INTERFACE)
 target_compile_options(lodestone_flags INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports impossible memcpy overlaps inside std::string at -O3 (GCC bug 105329), which
+# -Werror would turn into a failed build; the check is kept on other compilers.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(lodestone_flags INTERFACE -Wno-restrict)
+endif()
 if(LODESTONE_WERROR)
   target_compile_options(lodestone_flags INTERFACE -Werror)
 endif()

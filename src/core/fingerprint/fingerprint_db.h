@@ -22,6 +22,8 @@ class FingerprintDb {
   bool empty() const { return x_.empty(); }
   double x(size_t i) const { return x_[i]; }
   double y(size_t i) const { return y_[i]; }
+  const std::vector<double>& xs() const { return x_; }
+  const std::vector<double>& ys() const { return y_; }
   Point2 position(size_t i) const { return {x_[i], y_[i]}; }
   int room(size_t i) const { return room_[i]; }        // -1 when unknown
   double value(size_t i, Component c) const { return values_[static_cast<int>(c)][i]; }

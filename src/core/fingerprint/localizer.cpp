@@ -2,6 +2,7 @@
 #include "fingerprint/localizer.h"
 
 #include <algorithm>
+#include <Eigen/Core>
 #include <numeric>
 #include <stdexcept>
 
@@ -15,33 +16,29 @@ Localizer::Localizer(const FingerprintDb& db, LocalizerParams params)
 Estimate Localizer::locate(const ComponentValues& z, std::optional<size_t> exclude, int room) const {
   if (db_.empty()) throw std::invalid_argument("the fingerprint database is empty");
   const std::vector<char>* mask = nullptr;
-  if (exclude || room >= 0) {
-    mask_.assign(db_.size(), 1);
-    if (room >= 0)
-      for (size_t i = 0; i < db_.size(); ++i) mask_[i] = db_.room(i) == room;
-    if (exclude && *exclude < db_.size()) mask_[*exclude] = 0;
+  if (room >= 0) {
+    mask_.resize(db_.size());
+    for (size_t i = 0; i < db_.size(); ++i) mask_[i] = db_.room(i) == room;
     mask = &mask_;
   }
   Estimate e;
-  e.map_index = model_.posterior(z, weights_, mask);
+  e.map_index = model_.posterior(z, weights_, mask, exclude);
   e.map_weight = weights_[e.map_index];
   e.map_position = db_.position(e.map_index);
   e.room = db_.room(e.map_index);
 
-  double mx = 0, my = 0;
-  for (size_t i = 0; i < weights_.size(); ++i) {
-    mx += weights_[i] * db_.x(i);
-    my += weights_[i] * db_.y(i);
-  }
-  e.weighted_mean = {mx, my};
-  for (size_t i = 0; i < weights_.size(); ++i) {
-    const double w = weights_[i];
-    if (w == 0.0) continue;
-    const double dx = db_.x(i) - mx, dy = db_.y(i) - my;
-    e.cov_xx += w * dx * dx;
-    e.cov_xy += w * dx * dy;
-    e.cov_yy += w * dy * dy;
-  }
+  // Equation (8) and the weighted covariance, taken about the MAP position so that large site
+  // coordinates do not cancel.
+  const Eigen::Index n = static_cast<Eigen::Index>(db_.size());
+  const Eigen::Map<const Eigen::ArrayXd> w(weights_.data(), n);
+  const Eigen::Map<const Eigen::ArrayXd> xs(db_.xs().data(), n), ys(db_.ys().data(), n);
+  const auto dx = xs - e.map_position.x;  // expressions over the maps: no temporaries
+  const auto dy = ys - e.map_position.y;
+  const double mx = (w * dx).sum(), my = (w * dy).sum();
+  e.weighted_mean = {e.map_position.x + mx, e.map_position.y + my};
+  e.cov_xx = std::max(0.0, (w * dx * dx).sum() - mx * mx);
+  e.cov_yy = std::max(0.0, (w * dy * dy).sum() - my * my);
+  e.cov_xy = (w * dx * dy).sum() - mx * my;
   {
     // Best log-likelihood, recomputed for the winner only (the posterior is normalised).
     double l = 0;

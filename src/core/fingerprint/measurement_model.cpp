@@ -2,6 +2,8 @@
 // columns so the compiler vectorises it; exp() is only taken for weights that can matter.
 #include "fingerprint/measurement_model.h"
 
+#include <Eigen/Core>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -23,54 +25,41 @@ MeasurementModel::MeasurementModel(const FingerprintDb& db, MeasurementModelPara
 }
 
 void MeasurementModel::log_likelihood(const ComponentValues& z, std::vector<double>& out) const {
-  const size_t n = db_.size();
-  out.assign(n, 0.0);
+  const Eigen::Index n = static_cast<Eigen::Index>(db_.size());
+  out.resize(db_.size());
+  Eigen::Map<Eigen::ArrayXd> l(out.data(), n);
+  l.setZero();
   const double inv_two_var = 1.0 / (2.0 * params_.sigma_ut * params_.sigma_ut);
   for (Component c : comps_) {
     const double zc = value(z, c);
     if (!std::isfinite(zc))
       throw std::invalid_argument("the reading has no finite " + std::string(component_name(c)) +
                                   " component");
-    const double* col = db_.column(c).data();
-    double* o = out.data();
-    for (size_t i = 0; i < n; ++i) {
-      const double d = zc - col[i];
-      o[i] -= d * d * inv_two_var;
-    }
+    const Eigen::Map<const Eigen::ArrayXd> col(db_.column(c).data(), n);
+    l -= (col - zc).square() * inv_two_var;
   }
 }
 
 size_t MeasurementModel::posterior(const ComponentValues& z, std::vector<double>& weights,
-                                   const std::vector<char>* mask) const {
+                                   const std::vector<char>* mask, std::optional<size_t> exclude) const {
   if (db_.empty()) throw std::invalid_argument("the fingerprint database is empty");
   log_likelihood(z, weights);
-  const size_t n = weights.size();
+  const Eigen::Index n = static_cast<Eigen::Index>(weights.size());
+  Eigen::Map<Eigen::ArrayXd> w(weights.data(), n);
   const double neg_inf = -std::numeric_limits<double>::infinity();
-  double best = neg_inf;
-  size_t best_i = n;
-  for (size_t i = 0; i < n; ++i) {
-    double l = weights[i];
-    // A fingerprint with a missing component (NaN) or a masked one can never be a candidate.
-    if (!(l > neg_inf) || (mask && !(*mask)[i])) {
-      weights[i] = neg_inf;
-      continue;
-    }
-    if (l > best) {
-      best = l;
-      best_i = i;
-    }
-  }
-  if (best_i == n) throw std::invalid_argument("no candidate fingerprint for this reading");
-  double sum = 0.0;
-  for (size_t i = 0; i < n; ++i) {
-    const double d = weights[i] - best;
-    const double w = d > -kCutoff ? std::exp(d) : 0.0;
-    weights[i] = w;
-    sum += w;
-  }
-  const double inv = 1.0 / sum;  // sum >= 1: the best term is exp(0)
-  for (size_t i = 0; i < n; ++i) weights[i] *= inv;
-  return best_i;
+  // A fingerprint with a missing component (NaN) or a masked one can never be a candidate.
+  w = (w == w).select(w, neg_inf);
+  if (mask)
+    for (Eigen::Index i = 0; i < n; ++i)
+      if (!(*mask)[static_cast<size_t>(i)]) w[i] = neg_inf;
+  if (exclude && *exclude < weights.size()) w[static_cast<Eigen::Index>(*exclude)] = neg_inf;
+  Eigen::Index best_i = 0;
+  const double best = w.maxCoeff(&best_i);
+  if (!(best > neg_inf)) throw std::invalid_argument("no candidate fingerprint for this reading");
+  // Eigen's packet exp keeps this vectorised at the baseline ISA; far-off terms become exactly 0.
+  w = (w - best > -kCutoff).select((w - best).exp(), 0.0);
+  w /= w.sum();  // the sum is >= 1: the best term is exp(0)
+  return static_cast<size_t>(best_i);
 }
 
 }  // namespace lodestone

@@ -3,7 +3,7 @@
 // log domain so that no reading (1e6 uT, NaN) can produce an all-zero or NaN posterior.
 #pragma once
 
-#include <span>
+#include <optional>
 #include <vector>
 
 #include "fingerprint/fingerprint_db.h"
@@ -28,9 +28,9 @@ class MeasurementModel {
   void log_likelihood(const ComponentValues& z, std::vector<double>& out) const;
 
   // Normalised posterior weights (uniform prior) over the candidates; candidates with mask[i] ==
-  // false get weight 0. Returns the index of the maximum. The weights sum to 1.
-  size_t posterior(const ComponentValues& z, std::vector<double>& weights,
-                   const std::vector<char>* mask = nullptr) const;
+  // false, and the excluded one, get weight 0. Returns the index of the maximum. Weights sum to 1.
+  size_t posterior(const ComponentValues& z, std::vector<double>& weights, const std::vector<char>* mask = nullptr,
+                   std::optional<size_t> exclude = std::nullopt) const;
 
  private:
   const FingerprintDb& db_;

@@ -1,0 +1,139 @@
+// QImage/QPainter rendering of a heatmap with its legend: CLI output, no window involved.
+#include "heatmap_png.h"
+
+#include <QGuiApplication>
+#include <QImage>
+#include <QPainter>
+#include <QPainterPath>
+#include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <stdexcept>
+
+#include "field/colormap.h"
+
+namespace lodestone::cli {
+
+void ensure_gui_application() {
+  if (QGuiApplication::instance()) return;
+  if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
+    setenv("QT_QPA_PLATFORM", "offscreen", 1);
+  static int argc = 1;
+  static char name[] = "lodestone-cli";
+  static char* argv[] = {name, nullptr};
+  static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
+}
+
+void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std::string& path) {
+  ensure_gui_application();
+  RasterParams rp;
+  rp.metres_per_pixel = 0.05;
+  const Raster r = o.interpolated ? idw_raster(sd.fingerprints, sd.site, o.component, rp)
+                                  : cell_raster(sd.fingerprints, sd.site, o.component, rp);
+  const double lo = o.lo.value_or(r.min_value()), hi = o.hi.value_or(r.max_value());
+  if (!std::isfinite(lo) || !std::isfinite(hi))
+    throw std::runtime_error("no fingerprint of this site has a " + std::string(component_name(o.component)) +
+                             " component");
+  const std::vector<std::uint8_t> rgba = colorize(r, lo, hi, o.reversed);
+  const QImage field(rgba.data(), r.width, r.height, r.width * 4, QImage::Format_RGBA8888);
+
+  const double s = o.pixels_per_metre;
+  const double w_m = r.width * r.metres_per_pixel, h_m = r.height * r.metres_per_pixel;
+  const int margin = 40, legend_w = 110, title_h = 36;
+  const int map_w = static_cast<int>(std::ceil(w_m * s)), map_h = static_cast<int>(std::ceil(h_m * s));
+  QImage img(map_w + 2 * margin + legend_w, map_h + 2 * margin + title_h, QImage::Format_ARGB32);
+  img.fill(Qt::white);
+  QPainter p(&img);
+  p.setRenderHint(QPainter::Antialiasing);
+  const QPointF map_origin(margin, margin + title_h);
+  auto to_px = [&](const Point2& pt) {
+    return QPointF(map_origin.x() + (pt.x - r.origin_x) * s, map_origin.y() + (r.origin_y + h_m - pt.y) * s);
+  };
+  p.drawImage(QRectF(map_origin, QSizeF(map_w, map_h)), field);
+
+  // Slashes over grid cells of the rooms that have no fingerprint, and over obstacles.
+  const double cell = sd.site.grid_cell_m;
+  p.setPen(QPen(QColor(90, 90, 90), 1.2));
+  for (const auto& room : sd.site.rooms) {
+    Bounds b;
+    for (const auto& pt : room.outline) b.extend(pt);
+    for (double y = std::floor(b.min_y / cell) * cell + cell / 2; y < b.max_y; y += cell)
+      for (double x = std::floor(b.min_x / cell) * cell + cell / 2; x < b.max_x; x += cell) {
+        const Point2 c{x, y};
+        if (!contains(room.outline, c)) continue;
+        bool has = false;
+        for (const auto& fp : sd.fingerprints)
+          if (std::abs(fp.position.x - x) < cell / 2 && std::abs(fp.position.y - y) < cell / 2) {
+            has = true;
+            break;
+          }
+        if (!has || sd.site.in_obstacle(c))
+          p.drawLine(to_px({x - cell / 2, y - cell / 2}), to_px({x + cell / 2, y + cell / 2}));
+      }
+  }
+  p.setPen(QPen(Qt::black, 2));
+  p.setBrush(Qt::NoBrush);
+  QFont label_font = p.font();
+  label_font.setPixelSize(13);
+  p.setFont(label_font);
+  for (const auto& room : sd.site.rooms) {
+    QPolygonF poly;
+    Point2 c{0, 0};
+    for (const auto& pt : room.outline) {
+      poly << to_px(pt);
+      c = {c.x + pt.x / room.outline.size(), c.y + pt.y / room.outline.size()};
+    }
+    p.drawPolygon(poly);
+    const QPointF cp = to_px(c);
+    p.setPen(Qt::white);
+    p.drawText(QRectF(cp.x() - 80 + 1, cp.y() - 10 + 1, 160, 20), Qt::AlignCenter, QString::fromStdString(room.name));
+    p.setPen(Qt::black);
+    p.drawText(QRectF(cp.x() - 80, cp.y() - 10, 160, 20), Qt::AlignCenter, QString::fromStdString(room.name));
+  }
+  if (o.show_points) {
+    p.setPen(Qt::NoPen);
+    p.setBrush(QColor(0, 0, 0, 140));
+    for (const auto& fp : sd.fingerprints) p.drawEllipse(to_px(fp.position), 2.0, 2.0);
+  }
+  // Title and legend.
+  QFont title_font = p.font();
+  title_font.setPixelSize(18);
+  title_font.setBold(true);
+  p.setFont(title_font);
+  p.setPen(Qt::black);
+  const QString title = QStringLiteral("%1 - %2 [uT], %3").arg(QString::fromStdString(sd.site.name),
+                                                                QString::fromUtf8(component_name(o.component).data(),
+                                                                                  static_cast<int>(component_name(o.component).size())),
+                                                                o.interpolated ? QStringLiteral("interpolated (IDW)")
+                                                                               : QStringLiteral("cell map"));
+  p.drawText(QRectF(margin, 8, img.width() - 2 * margin, title_h), Qt::AlignLeft | Qt::AlignVCenter, title);
+  const QRectF bar(map_origin.x() + map_w + 30, map_origin.y(), 22, map_h);
+  for (int y = 0; y < static_cast<int>(bar.height()); ++y) {
+    const Rgba c = viridis(1.0 - y / bar.height(), o.reversed);
+    p.setPen(QColor(c.r, c.g, c.b));
+    p.drawLine(QPointF(bar.left(), bar.top() + y), QPointF(bar.right(), bar.top() + y));
+  }
+  p.setPen(Qt::black);
+  p.setBrush(Qt::NoBrush);
+  p.drawRect(bar);
+  p.setFont(label_font);
+  for (int i = 0; i <= 5; ++i) {
+    const double v = lo + (hi - lo) * i / 5.0;
+    const double y = bar.bottom() - bar.height() * i / 5.0;
+    p.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 5, y));
+    p.drawText(QRectF(bar.right() + 8, y - 9, 70, 18), Qt::AlignLeft | Qt::AlignVCenter, QString::number(v, 'f', 1));
+  }
+  p.drawText(QRectF(bar.left() - 10, bar.bottom() + 6, 90, 18), Qt::AlignLeft, QStringLiteral("uT"));
+  // Scale bar: 1 m (or 5 m on large sites).
+  const double scale_m = w_m > 40 ? 10.0 : (w_m > 12 ? 2.0 : 1.0);
+  const QPointF sb(map_origin.x(), map_origin.y() + map_h + 18);
+  p.setPen(QPen(Qt::black, 3));
+  p.drawLine(sb, sb + QPointF(scale_m * s, 0));
+  p.setPen(Qt::black);
+  p.drawText(QRectF(sb.x() + scale_m * s + 8, sb.y() - 9, 80, 18), Qt::AlignLeft | Qt::AlignVCenter,
+             QStringLiteral("%1 m").arg(scale_m));
+  p.end();
+  if (!img.save(QString::fromStdString(path))) throw std::runtime_error("cannot write image " + path);
+}
+
+}  // namespace lodestone::cli

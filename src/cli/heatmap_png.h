@@ -1,0 +1,29 @@
+// Renders a site's heatmap to an image file for the CLI: the raster in viridis, room outlines,
+// a slash over grid cells without a fingerprint (as the paper's Figure 7), and a legend in uT.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include "field/field_raster.h"
+#include "survey/project.h"
+
+namespace lodestone::cli {
+
+struct HeatmapOptions {
+  Component component = Component::F;
+  bool interpolated = false;            // IDW instead of the cell map
+  std::optional<double> lo, hi;         // fixed colour range (uT); automatic when unset
+  bool reversed = false;
+  bool show_points = true;
+  double pixels_per_metre = 40.0;
+};
+
+// Writes PNG (or any format Qt knows from the suffix). Throws std::runtime_error on failure.
+void write_heatmap_image(const SiteData& site, const HeatmapOptions& options, const std::string& path);
+
+// Creates the QGuiApplication that text rendering needs, on the offscreen platform when there is
+// no display. Safe to call more than once.
+void ensure_gui_application();
+
+}  // namespace lodestone::cli

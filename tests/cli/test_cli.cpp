@@ -1,0 +1,175 @@
+// lodestone-cli end to end: demo outputs, the JSON contract of evaluate/localize, import/export
+// round trips, build-db on real data, and clear failures (exit codes, messages) on bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "io/json_reader.h"
+
+namespace fs = std::filesystem;
+using lodestone::JsonValue;
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout and stderr together
+};
+
+CliRun cli(const std::string& args) {
+  const std::string cmd = std::string(LODESTONE_CLI) + " " + args + " 2>&1";
+  CliRun r;
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
+  const int status = pclose(p);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+const fs::path& work_dir() {
+  static const fs::path dir = [] {
+    fs::path d = fs::temp_directory_path() / ("lodestone-cli-test-" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+  }();
+  return dir;
+}
+
+// The demo project, made once for the suite.
+const fs::path& demo_dir() {
+  static const fs::path dir = [] {
+    const fs::path d = work_dir() / "demo";
+    const CliRun r = cli("demo --out " + d.string());
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+    return d;
+  }();
+  return dir;
+}
+
+double number(const JsonValue& v, const char* key) {
+  const JsonValue* m = v.find(key);
+  EXPECT_NE(m, nullptr) << key;
+  if (!m || !m->number()) return -1;
+  return *m->number();
+}
+
+void expect_summary_keys(const JsonValue& v) {
+  for (const char* k : {"n", "mean_m", "median_m", "p90_m", "min_m", "max_m", "within_1m_pct", "room_pct"})
+    EXPECT_NE(v.find(k), nullptr) << "missing key " << k;
+  EXPECT_LE(number(v, "min_m"), number(v, "median_m"));
+  EXPECT_LE(number(v, "median_m"), number(v, "p90_m"));
+  EXPECT_LE(number(v, "p90_m"), number(v, "max_m"));
+}
+
+}  // namespace
+
+TEST(Cli, DemoWritesProjectHeatmapAndReport) {
+  const fs::path d = demo_dir();
+  for (const char* f : {"demo.lodestone", "heatmap-F.png", "report.md", "evaluation.json"})
+    EXPECT_TRUE(fs::exists(d / f)) << f;
+  EXPECT_GT(fs::file_size(d / "heatmap-F.png"), 10000u);
+  std::ifstream png(d / "heatmap-F.png", std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  EXPECT_EQ(std::string(sig + 1, 3), "PNG");
+}
+
+TEST(Cli, EvaluateJsonContract) {
+  const CliRun r = cli("evaluate " + (demo_dir() / "demo.lodestone").string() + " --components xyz --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const JsonValue v = lodestone::parse_json(r.out, "evaluate");
+  expect_summary_keys(v);
+  EXPECT_GT(number(v, "n"), 150);
+  EXPECT_EQ(*v.find("components")->string(), "xyz");
+  EXPECT_EQ(*v.find("protocol")->string(), "loo");
+  EXPECT_GT(number(v, "room_pct"), 0.0);
+}
+
+TEST(Cli, EvaluateTableIxLayoutAndRoomKnown) {
+  const std::string project = (demo_dir() / "demo.lodestone").string();
+  const CliRun all = cli("evaluate " + project);
+  ASSERT_EQ(all.exit_code, 0) << all.out;
+  for (const char* s : {"Table IX", "mean [m]", "< 1 m [%]", "room [%]", "X,Y,Z", "H,Z"})
+    EXPECT_NE(all.out.find(s), std::string::npos) << s;
+  const CliRun global = cli("evaluate " + project + " --components f --json");
+  const CliRun room = cli("evaluate " + project + " --components f --room-known --json");
+  const CliRun self = cli("evaluate " + project + " --components f --protocol include-self --json");
+  const double g = number(lodestone::parse_json(global.out, "g"), "mean_m");
+  EXPECT_LT(number(lodestone::parse_json(room.out, "r"), "mean_m"), g);
+  EXPECT_LT(number(lodestone::parse_json(self.out, "s"), "mean_m"), g);
+}
+
+TEST(Cli, LocalizeDemoWalk) {
+  const std::string project = (demo_dir() / "demo.lodestone").string();
+  const CliRun r = cli("localize --db " + project + " --walk " + project + " --components hz --every 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  const JsonValue v = lodestone::parse_json(r.out, "localize");
+  expect_summary_keys(v);
+  EXPECT_GT(number(v, "n"), 20);
+  EXPECT_LT(number(v, "mean_m"), 5.0);
+  const CliRun table = cli("localize --db " + project + " --walk " + project + " --every 2");
+  EXPECT_NE(table.out.find("Table XI"), std::string::npos) << table.out;
+}
+
+TEST(Cli, ExportImportRoundTrip) {
+  const std::string project = (demo_dir() / "demo.lodestone").string();
+  const fs::path csv = work_dir() / "house.csv", geo = work_dir() / "house.geojson", back = work_dir() / "back.lodestone";
+  ASSERT_EQ(cli("export " + project + " --format csv -o " + csv.string()).exit_code, 0);
+  const CliRun g = cli("export " + project + " --format geojson -o " + geo.string());
+  ASSERT_EQ(g.exit_code, 0) << g.out;
+  std::ifstream gs(geo);
+  const std::string geo_text((std::istreambuf_iterator<char>(gs)), {});
+  EXPECT_NE(geo_text.find("FeatureCollection"), std::string::npos);
+  const CliRun imp = cli("import fingerprints-csv " + csv.string() + " -o " + back.string() + " --force");
+  ASSERT_EQ(imp.exit_code, 0) << imp.out;
+  const CliRun a = cli("evaluate " + project + " --components xyz --json");
+  const CliRun b = cli("evaluate " + back.string() + " --components xyz --json");
+  EXPECT_DOUBLE_EQ(number(lodestone::parse_json(a.out, "a"), "mean_m"),
+                   number(lodestone::parse_json(b.out, "b"), "mean_m"));
+}
+
+TEST(Cli, BuildDbFromRealWalkAndLocalize) {
+  const std::string eight = std::string(LODESTONE_DATASETS) + "/kok-solin-1d-magslam/eight.csv";
+  const fs::path db = work_dir() / "eight.lodestone";
+  const CliRun b = cli("build-db " + eight + " --cell 0.25 -o " + db.string());
+  ASSERT_EQ(b.exit_code, 0) << b.out;
+  // Locating the walk against its own binned database (same device orientation at each place, so
+  // X', Y', Z' are usable) must be far better than the 1.35 m of always answering the centroid.
+  const CliRun r = cli("localize --db " + db.string() + " --walk " + eight + " --components xyz --sigma 1 --every 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_LT(number(lodestone::parse_json(r.out, "l"), "mean_m"), 0.8);
+}
+
+TEST(Cli, ImportIlcFloor) {
+  const fs::path out = work_dir() / "ilc.lodestone";
+  const CliRun r = cli("import ilc " + std::string(LODESTONE_DATASETS) + "/ilc20-site2-F8 -o " + out.string() + " --force");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("24 walks"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ClearErrorsOnBadInput) {
+  const fs::path garbage = work_dir() / "garbage.lodestone";
+  std::ofstream(garbage) << "this is not a database\x01\x02\x03";
+  CliRun r = cli("evaluate " + garbage.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("garbage.lodestone"), std::string::npos) << r.out;
+  r = cli("evaluate " + (work_dir() / "missing.lodestone").string());
+  EXPECT_EQ(r.exit_code, 1);
+  r = cli("evaluate " + (demo_dir() / "demo.lodestone").string() + " --components abc");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("--components"), std::string::npos);
+  r = cli("evaluate " + (demo_dir() / "demo.lodestone").string() + " --sigma NaN");
+  EXPECT_EQ(r.exit_code, 2);
+  r = cli("frobnicate");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(cli("evaluate --help").exit_code, 0);
+}
