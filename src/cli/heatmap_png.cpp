@@ -108,11 +108,12 @@ void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std:
                                                                                : QStringLiteral("cell map"));
   p.drawText(QRectF(margin, 8, img.width() - 2 * margin, title_h), Qt::AlignLeft | Qt::AlignVCenter, title);
   const QRectF bar(map_origin.x() + map_w + 30, map_origin.y(), 22, map_h);
-  for (int y = 0; y < static_cast<int>(bar.height()); ++y) {
-    const Rgba c = viridis(1.0 - y / bar.height(), o.reversed);
-    p.setPen(QColor(c.r, c.g, c.b));
-    p.drawLine(QPointF(bar.left(), bar.top() + y), QPointF(bar.right(), bar.top() + y));
+  QImage ramp(1, 256, QImage::Format_RGB32);
+  for (int y = 0; y < 256; ++y) {
+    const Rgba c = viridis(1.0 - y / 255.0, o.reversed);
+    ramp.setPixel(0, y, qRgb(c.r, c.g, c.b));
   }
+  p.drawImage(bar, ramp);
   p.setPen(Qt::black);
   p.setBrush(Qt::NoBrush);
   p.drawRect(bar);

@@ -2,7 +2,6 @@
 #include "fingerprint/localizer.h"
 
 #include <algorithm>
-#include <Eigen/Core>
 #include <numeric>
 #include <stdexcept>
 
@@ -22,23 +21,16 @@ Estimate Localizer::locate(const ComponentValues& z, std::optional<size_t> exclu
     mask = &mask_;
   }
   Estimate e;
-  e.map_index = model_.posterior(z, weights_, mask, exclude);
+  const PosteriorMoments m = model_.posterior(z, weights_, mask, exclude);
+  e.map_index = m.best;
   e.map_weight = weights_[e.map_index];
   e.map_position = db_.position(e.map_index);
   e.room = db_.room(e.map_index);
-
-  // Equation (8) and the weighted covariance, taken about the MAP position so that large site
-  // coordinates do not cancel.
-  const Eigen::Index n = static_cast<Eigen::Index>(db_.size());
-  const Eigen::Map<const Eigen::ArrayXd> w(weights_.data(), n);
-  const Eigen::Map<const Eigen::ArrayXd> xs(db_.xs().data(), n), ys(db_.ys().data(), n);
-  const auto dx = xs - e.map_position.x;  // expressions over the maps: no temporaries
-  const auto dy = ys - e.map_position.y;
-  const double mx = (w * dx).sum(), my = (w * dy).sum();
-  e.weighted_mean = {e.map_position.x + mx, e.map_position.y + my};
-  e.cov_xx = std::max(0.0, (w * dx * dx).sum() - mx * mx);
-  e.cov_yy = std::max(0.0, (w * dy * dy).sum() - my * my);
-  e.cov_xy = (w * dx * dy).sum() - mx * my;
+  // Equation (8) and the weighted covariance.
+  e.weighted_mean = {e.map_position.x + m.mean_dx, e.map_position.y + m.mean_dy};
+  e.cov_xx = std::max(0.0, m.e_dxdx - m.mean_dx * m.mean_dx);
+  e.cov_yy = std::max(0.0, m.e_dydy - m.mean_dy * m.mean_dy);
+  e.cov_xy = m.e_dxdy - m.mean_dx * m.mean_dy;
   {
     // Best log-likelihood, recomputed for the winner only (the posterior is normalised).
     double l = 0;

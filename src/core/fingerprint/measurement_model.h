@@ -15,6 +15,15 @@ struct MeasurementModelParams {
   double sigma_ut = 2.0;  // paper, Sec. III-A: max std reported 2 m from an elevator
 };
 
+// What a localizer needs of a posterior besides the weights: the best fingerprint and the first
+// and second moments of the fingerprint positions under the weights, taken about the best
+// fingerprint's position (so large site coordinates do not cancel).
+struct PosteriorMoments {
+  size_t best = 0;
+  double mean_dx = 0, mean_dy = 0;               // E[x - x_best], E[y - y_best]
+  double e_dxdx = 0, e_dydy = 0, e_dxdy = 0;     // E[(x - x_best)^2], ...
+};
+
 class MeasurementModel {
  public:
   MeasurementModel(const FingerprintDb& db, MeasurementModelParams params);
@@ -29,8 +38,9 @@ class MeasurementModel {
 
   // Normalised posterior weights (uniform prior) over the candidates; candidates with mask[i] ==
   // false, and the excluded one, get weight 0. Returns the index of the maximum. Weights sum to 1.
-  size_t posterior(const ComponentValues& z, std::vector<double>& weights, const std::vector<char>* mask = nullptr,
-                   std::optional<size_t> exclude = std::nullopt) const;
+  PosteriorMoments posterior(const ComponentValues& z, std::vector<double>& weights,
+                             const std::vector<char>* mask = nullptr,
+                             std::optional<size_t> exclude = std::nullopt) const;
 
  private:
   const FingerprintDb& db_;

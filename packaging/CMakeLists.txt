@@ -1,0 +1,10 @@
+# CPack: `cpack -G DEB` in a build tree makes the `lodestone` Debian package (GUI and CLI).
+set(CPACK_PACKAGE_NAME "lodestone")
+set(CPACK_PACKAGE_VENDOR "Lodestone developers")
+set(CPACK_PACKAGE_CONTACT "Lodestone developers <lodestone@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+set(CPACK_RESOURCE_FILE_LICENSE "${PROJECT_SOURCE_DIR}/LICENSE")
+set(CPACK_DEBIAN_PACKAGE_SECTION "science")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+include(CPack)
