@@ -5,14 +5,9 @@ add_executable(lodestone-cli
   cli_inputs.cpp
   cli_tables.cpp
   heatmap_png.cpp
-  verb_demo.cpp
-  verb_import.cpp
-  verb_export.cpp
-  verb_build_db.cpp
-  verb_evaluate.cpp
-  verb_localize.cpp
-  verb_heatmap.cpp
 )
+# One file per verb; each registers itself (see verbs.h), so adding a verb is one line here.
+include(verbs.cmake)
 target_link_libraries(lodestone-cli PRIVATE lodestone_core Qt6::Gui lodestone_flags)
 target_compile_definitions(lodestone-cli PRIVATE LODESTONE_VERSION="${PROJECT_VERSION}")
 install(TARGETS lodestone-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,5 +1,6 @@
 // lodestone-cli: dispatches to one verb per file. Errors from the core and io layers end as one
 // clear line on stderr with exit code 1; usage errors print the verb's usage with exit code 2.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <iostream>
@@ -11,11 +12,23 @@
 
 namespace lodestone::cli {
 
-const std::vector<Verb>& all_verbs() {
-  static const std::vector<Verb> verbs = {demo_verb(),     import_verb(),   export_verb(),  build_db_verb(),
-                                          evaluate_verb(), localize_verb(), heatmap_verb()};
+namespace {
+std::vector<Verb>& registry() {
+  static std::vector<Verb> verbs;  // function-local: safe to use from other files' static initialisers
   return verbs;
 }
+}  // namespace
+
+bool register_verb(Verb verb) {
+  auto& verbs = registry();
+  verbs.push_back(std::move(verb));
+  std::stable_sort(verbs.begin(), verbs.end(), [](const Verb& a, const Verb& b) {
+    return a.order != b.order ? a.order < b.order : a.spec.name < b.spec.name;
+  });
+  return true;
+}
+
+const std::vector<Verb>& all_verbs() { return registry(); }
 
 namespace {
 void print_overview(std::ostream& out) {

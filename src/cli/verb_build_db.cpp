@@ -52,6 +52,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb build_db_verb() {
   VerbSpec s;
   s.name = "build-db";
@@ -65,7 +66,10 @@ Verb build_db_verb() {
                {"keep-walks", "", "store the walks in the project too"}};
   s.min_positionals = 1;
   s.max_positionals = -1;
-  return {s, run};
+  return {s, run, 40};
 }
+
+const bool registered = register_verb(build_db_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

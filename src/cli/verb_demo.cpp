@@ -71,6 +71,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb demo_verb() {
   VerbSpec s;
   s.name = "demo";
@@ -78,7 +79,10 @@ Verb demo_verb() {
   s.summary = "Build the demo site, evaluate it and write its project, heatmap and report.";
   s.options = {{"out", "DIR", "output folder (default ./lodestone-demo)"},
                {"seed", "N", "seed of the synthetic building (default 1)"}};
-  return {s, run};
+  return {s, run, 10};
 }
+
+const bool registered = register_verb(demo_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

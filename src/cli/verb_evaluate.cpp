@@ -64,6 +64,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb evaluate_verb() {
   VerbSpec s;
   s.name = "evaluate";
@@ -75,7 +76,10 @@ Verb evaluate_verb() {
   s.options.push_back({"site", "NAME", "site of the project (default: the first with fingerprints)"});
   s.options.push_back({"json", "", "print one JSON object"});
   s.min_positionals = s.max_positionals = 1;
-  return {s, run};
+  return {s, run, 50};
 }
+
+const bool registered = register_verb(evaluate_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

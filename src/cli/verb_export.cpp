@@ -25,6 +25,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb export_verb() {
   VerbSpec s;
   s.name = "export";
@@ -34,7 +35,10 @@ Verb export_verb() {
                {"output", "FILE", "file to write"},
                {"site", "NAME", "site of the project (default: the first with fingerprints)"}};
   s.min_positionals = s.max_positionals = 1;
-  return {s, run};
+  return {s, run, 30};
 }
+
+const bool registered = register_verb(export_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

@@ -41,6 +41,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb heatmap_verb() {
   VerbSpec s;
   s.name = "heatmap";
@@ -54,7 +55,10 @@ Verb heatmap_verb() {
                {"hide-points", "", "do not mark the fingerprint positions"},
                {"site", "NAME", "site of the project"}};
   s.min_positionals = s.max_positionals = 1;
-  return {s, run};
+  return {s, run, 70};
 }
+
+const bool registered = register_verb(heatmap_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

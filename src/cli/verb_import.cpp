@@ -74,6 +74,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb import_verb() {
   VerbSpec s;
   s.name = "import";
@@ -86,7 +87,10 @@ Verb import_verb() {
                {"force", "", "replace an existing project"}};
   s.min_positionals = 2;
   s.max_positionals = -1;
-  return {s, run};
+  return {s, run, 20};
 }
+
+const bool registered = register_verb(import_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

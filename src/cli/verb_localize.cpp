@@ -97,6 +97,7 @@ int run(const Args& args) {
 
 }  // namespace
 
+namespace {
 Verb localize_verb() {
   VerbSpec s;
   s.name = "localize";
@@ -112,7 +113,10 @@ Verb localize_verb() {
   s.options.push_back({"site", "NAME", "site of the database project"});
   s.options.push_back({"track", "FILE", "write the true and estimated positions (first set) as CSV"});
   s.options.push_back({"json", "", "print one JSON object"});
-  return {s, run};
+  return {s, run, 60};
 }
+
+const bool registered = register_verb(localize_verb());
+}  // namespace
 
 }  // namespace lodestone::cli

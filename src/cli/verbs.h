@@ -12,16 +12,13 @@ namespace lodestone::cli {
 struct Verb {
   VerbSpec spec;
   int (*run)(const Args& args);
+  int order = 100;  // position in the overview (lower first), then by name
 };
 
+// Verbs register themselves from their own file:
+//   namespace { const bool registered = register_verb(my_verb()); }
+bool register_verb(Verb verb);
+// All registered verbs in overview order.
 const std::vector<Verb>& all_verbs();
-
-Verb demo_verb();
-Verb import_verb();
-Verb export_verb();
-Verb build_db_verb();
-Verb evaluate_verb();
-Verb localize_verb();
-Verb heatmap_verb();
 
 }  // namespace lodestone::cli

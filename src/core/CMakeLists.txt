@@ -19,8 +19,10 @@ add_library(lodestone_core STATIC
   survey/project.cpp
   sim/demo_site.cpp
 )
-# core/io is listed in its own file (its owner adds readers and writers there).
+# core/io, core/ratslam and core/calibration list their sources in their own files.
 include(io/sources.cmake)
+include(ratslam/sources.cmake)
+include(calibration/sources.cmake)
 target_include_directories(lodestone_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE lodestone_flags)
 set_target_properties(lodestone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -4,6 +4,8 @@ lodestone_gtest(test_core_fingerprint test_measurement_model.cpp test_evaluation
 lodestone_gtest(test_core_real_data test_real_data.cpp)
 lodestone_gtest(test_core_sim test_demo_site.cpp test_field_raster.cpp)
 add_subdirectory(io)
+add_subdirectory(ratslam)
+add_subdirectory(calibration)
 
 # The layer rule: a Qt include inside src/core must fail to compile. The probe is a target that is
 # never built by default; the test builds it and expects the build to fail.

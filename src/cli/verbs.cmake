@@ -1,0 +1,10 @@
+# The verbs of lodestone-cli, one file each.
+target_sources(lodestone-cli PRIVATE
+  verb_demo.cpp
+  verb_import.cpp
+  verb_export.cpp
+  verb_build_db.cpp
+  verb_evaluate.cpp
+  verb_localize.cpp
+  verb_heatmap.cpp
+)

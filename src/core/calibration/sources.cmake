@@ -1,0 +1,3 @@
+# Sources of core/calibration.
+target_sources(lodestone_core PRIVATE
+)

@@ -1,0 +1,3 @@
+# Sources of core/ratslam.
+target_sources(lodestone_core PRIVATE
+)
