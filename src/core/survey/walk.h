@@ -2,6 +2,7 @@
 // interpolated linearly in time, as in the Indoor Location Competition data) or a pose per sample.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>

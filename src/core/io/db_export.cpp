@@ -1,0 +1,184 @@
+// Site database exports (CSV, JSON, GeoJSON) built on the fingerprint CSV and the JSON writer,
+// plus the local site-metres -> WGS84 projection used by the GeoJSON export.
+#include "io/db_export.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numbers>
+#include <ostream>
+#include <string>
+
+#include "io/file_access.h"
+#include "io/fingerprint_csv.h"
+#include "io/json_writer.h"
+
+namespace lodestone {
+
+namespace {
+
+std::string lower(std::string_view s) {
+  std::string out(s);
+  std::transform(out.begin(), out.end(), out.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return out;
+}
+
+void write_components(JsonWriter& w, const ComponentValues& v) {
+  w.begin_object();
+  for (int k = 0; k < kComponentCount; ++k) w.key(component_column(static_cast<Component>(k))).value(v[static_cast<std::size_t>(k)]);
+  w.end_object();
+}
+
+void write_polygon(JsonWriter& w, const Polygon& poly) {
+  w.begin_array();
+  for (const Point2& p : poly) w.begin_array().value(p.x).value(p.y).end_array();
+  w.end_array();
+}
+
+}  // namespace
+
+std::optional<ExportFormat> export_format_from_name(std::string_view name) {
+  const std::string n = lower(name);
+  if (n == "csv") return ExportFormat::Csv;
+  if (n == "json") return ExportFormat::Json;
+  if (n == "geojson") return ExportFormat::GeoJson;
+  return std::nullopt;
+}
+
+std::optional<ExportFormat> export_format_for_path(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext.size() < 2) return std::nullopt;
+  return export_format_from_name(std::string_view(ext).substr(1));
+}
+
+void export_csv(std::ostream& out, const SiteData& site) {
+  write_fingerprint_csv(out, site.site.name, site.fingerprints);
+}
+
+void export_json(std::ostream& out, const SiteData& data) {
+  const Site& s = data.site;
+  JsonWriter w(2);
+  w.begin_object();
+  w.key("format").value("lodestone-site");
+  w.key("version").value(1);
+  w.key("site").begin_object();
+  w.key("name").value(s.name);
+  w.key("plan").begin_object()
+      .key("image_path").value(s.plan.image_path)
+      .key("width_px").value(s.plan.width_px)
+      .key("height_px").value(s.plan.height_px)
+      .key("metres_per_pixel").value(s.plan.metres_per_pixel)
+      .key("origin_u_px").value(s.plan.origin_u_px)
+      .key("origin_v_px").value(s.plan.origin_v_px)
+      .end_object();
+  w.key("geo");
+  if (s.geo) {
+    w.begin_object()
+        .key("origin_lat_deg").value(s.geo->origin_lat_deg)
+        .key("origin_lon_deg").value(s.geo->origin_lon_deg)
+        .key("rotation_deg").value(s.geo->rotation_deg)
+        .end_object();
+  } else {
+    w.null();
+  }
+  w.key("grid").begin_object().key("cell_m").value(s.grid_cell_m).key("origin");
+  w.begin_array().value(s.grid_origin.x).value(s.grid_origin.y).end_array().end_object();
+  w.key("rooms").begin_array();
+  for (const Room& r : s.rooms) {
+    w.begin_object().key("name").value(r.name).key("outline");
+    write_polygon(w, r.outline);
+    w.end_object();
+  }
+  w.end_array();
+  w.key("obstacles").begin_array();
+  for (const Polygon& o : s.obstacles) write_polygon(w, o);
+  w.end_array();
+  w.end_object();  // site
+
+  w.key("fingerprints").begin_array();
+  for (const Fingerprint& fp : data.fingerprints) {
+    w.begin_object()
+        .key("id").value(fp.id)
+        .key("x").value(fp.position.x)
+        .key("y").value(fp.position.y)
+        .key("room").value(fp.room)
+        .key("n").value(fp.sample_count)
+        .key("timestamp").value(fp.timestamp)
+        .key("sensor_id").value(fp.sensor_id)
+        .key("note").value(fp.note);
+    w.key("mean");
+    write_components(w, fp.mean);
+    w.key("sd");
+    write_components(w, fp.stddev);
+    w.end_object();
+  }
+  w.end_array();
+  w.end_object();
+  out << w.str() << '\n';
+}
+
+LonLat site_to_wgs84(const GeoReference& geo, const Point2& p) {
+  constexpr double kA = 6378137.0;              // WGS84 semi-major axis, m
+  constexpr double kE2 = 6.69437999014e-3;      // first eccentricity squared
+  const double deg = std::numbers::pi / 180.0;
+  const double r = geo.rotation_deg * deg;
+  // Site +y points rotation_deg clockwise from north; site +x is 90 deg clockwise from that.
+  const double east = p.x * std::cos(r) + p.y * std::sin(r);
+  const double north = -p.x * std::sin(r) + p.y * std::cos(r);
+  const double phi = geo.origin_lat_deg * deg;
+  const double s2 = std::sin(phi) * std::sin(phi);
+  const double meridian = kA * (1 - kE2) / std::pow(1 - kE2 * s2, 1.5);
+  const double prime_vertical = kA / std::sqrt(1 - kE2 * s2);
+  return LonLat{geo.origin_lon_deg + east / (prime_vertical * std::cos(phi)) / deg,
+                geo.origin_lat_deg + north / meridian / deg};
+}
+
+void export_geojson(std::ostream& out, const SiteData& data) {
+  const Site& s = data.site;
+  JsonWriter w(2);
+  w.begin_object();
+  w.key("type").value("FeatureCollection");
+  // A foreign member (RFC 7946 section 6.1) telling readers which frame the coordinates are in.
+  w.key("lodestone").begin_object().key("site").value(s.name);
+  if (s.geo) {
+    w.key("coordinates").value("wgs84");
+  } else {
+    w.key("coordinates").value("site-metres")
+        .key("note").value("Coordinates are site metres [x right, y up] from the site origin, not WGS84 "
+                           "longitude/latitude; set a geo-reference on the site to export lon/lat.");
+  }
+  w.end_object();
+  w.key("features").begin_array();
+  for (const Fingerprint& fp : data.fingerprints) {
+    w.begin_object().key("type").value("Feature");
+    w.key("geometry").begin_object().key("type").value("Point").key("coordinates").begin_array();
+    if (s.geo) {
+      const LonLat ll = site_to_wgs84(*s.geo, fp.position);
+      w.value(ll.lon_deg).value(ll.lat_deg);
+    } else {
+      w.value(fp.position.x).value(fp.position.y);
+    }
+    w.end_array().end_object();
+    w.key("properties").begin_object().key("id").value(fp.id).key("room").value(fp.room).key("n").value(fp.sample_count);
+    for (int k = 0; k < kComponentCount; ++k)
+      w.key(component_column(static_cast<Component>(k))).value(fp.mean[static_cast<std::size_t>(k)]);
+    w.end_object().end_object();
+  }
+  w.end_array();
+  w.end_object();
+  out << w.str() << '\n';
+}
+
+void export_site(std::ostream& out, const SiteData& site, ExportFormat format) {
+  switch (format) {
+    case ExportFormat::Csv: export_csv(out, site); return;
+    case ExportFormat::Json: export_json(out, site); return;
+    case ExportFormat::GeoJson: export_geojson(out, site); return;
+  }
+}
+
+void export_site(const std::filesystem::path& path, const SiteData& site, ExportFormat format) {
+  write_file_atomically(path, [&](std::ostream& out) { export_site(out, site, format); });
+}
+
+}  // namespace lodestone

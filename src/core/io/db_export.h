@@ -1,0 +1,52 @@
+// Export of one site's fingerprint database for other tools: CSV (the fingerprint CSV), JSON (site,
+// rooms, fingerprints with every mean and std) and GeoJSON (a FeatureCollection of Point features).
+#pragma once
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string_view>
+
+#include "survey/project.h"
+
+namespace lodestone {
+
+enum class ExportFormat { Csv, Json, GeoJson };
+
+// "csv", "json", "geojson" (case-insensitive); nullopt otherwise.
+std::optional<ExportFormat> export_format_from_name(std::string_view name);
+// From a file extension: .csv, .json, .geojson.
+std::optional<ExportFormat> export_format_for_path(const std::filesystem::path& path);
+
+// The fingerprint CSV of io/fingerprint_csv.h.
+void export_csv(std::ostream& out, const SiteData& site);
+
+// {"format": "lodestone-site", "version": 1,
+//  "site": {"name", "plan": {...}, "geo": {...} | null, "grid": {...}, "rooms": [{"name","outline":[[x,y]..]}],
+//           "obstacles": [[[x,y]..]..]},
+//  "fingerprints": [{"id","x","y","room","n","timestamp","sensor_id","note",
+//                    "mean": {"X_uT".."H_uT"}, "sd": {...}}]}
+// Unavailable values (NaN) are null. Pretty-printed with 2-space indent.
+void export_json(std::ostream& out, const SiteData& site);
+
+// RFC 7946 FeatureCollection; one Point per fingerprint, properties id, room, n and every mean
+// ("X_uT".."H_uT", null when unavailable). With site.geo set, coordinates are WGS84 [lon, lat]
+// (local equirectangular projection about the geo origin, rotated as the GeoReference says).
+// Without it, coordinates are site metres [x, y] -- not valid WGS84 --, and the collection carries
+// a "lodestone" member saying so ({"coordinates": "site-metres", "note": ...}).
+void export_geojson(std::ostream& out, const SiteData& site);
+
+void export_site(std::ostream& out, const SiteData& site, ExportFormat format);
+// Writes a temp file beside `path` and renames it over `path` (never a half-written export).
+void export_site(const std::filesystem::path& path, const SiteData& site, ExportFormat format);
+
+struct LonLat {
+  double lon_deg = 0.0;
+  double lat_deg = 0.0;
+};
+// A site point in WGS84: rotate site (x, y) into east/north (site +y is rotation_deg clockwise
+// from north), then offset from the origin using the WGS84 ellipsoid's meridian and prime-vertical
+// radii at the origin latitude. Accurate to centimetres over a building.
+LonLat site_to_wgs84(const GeoReference& geo, const Point2& p);
+
+}  // namespace lodestone

@@ -1,0 +1,270 @@
+// ProjectFile: opening/creating with format checks, whole-project save, and the small per-record
+// transactions the survey screens use (one fingerprint per recorded cell).
+#include "io/project_file.h"
+
+#include <set>
+#include <system_error>
+
+#include "io/file_access.h"
+#include "io/project_rows.h"
+#include "io/project_schema.h"
+#include "io/sqlite_db.h"
+
+namespace lodestone {
+
+namespace fs = std::filesystem;
+
+struct ProjectFile::Impl {
+  fs::path path;
+  SqliteDb db;
+  Impl(fs::path p, SqliteDb d) : path(std::move(p)), db(std::move(d)) {}
+};
+
+namespace {
+
+void configure_connection(SqliteDb& db) {
+  // Foreign keys are per connection in SQLite: without this, deleting a site would orphan rows.
+  // DELETE journal: one self-contained file (WAL would add -wal/-shm files beside the project).
+  db.exec("PRAGMA foreign_keys = ON; PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
+}
+
+void remove_with_journals(const fs::path& path) {
+  std::error_code ec;
+  for (const char* suffix : {"", "-journal", "-wal", "-shm"}) {
+    fs::path p = path;
+    p += suffix;
+    fs::remove(p, ec);
+  }
+}
+
+std::int64_t require_site(ProjectRowWriter& rows, const SqliteDb& db, const std::string& site_name) {
+  const std::optional<std::int64_t> id = rows.find_site_id(site_name);
+  if (!id) throw IoError(IoError::Kind::Write, db.label() + ": there is no site named '" + site_name + "'");
+  return *id;
+}
+
+// Ids in `items` that are non-zero and appear once: those keep their id in save().
+template <typename T>
+std::set<std::int64_t> unique_ids(const std::vector<const T*>& items) {
+  std::set<std::int64_t> seen, dup;
+  for (const T* item : items)
+    if (item->id > 0 && !seen.insert(item->id).second) dup.insert(item->id);
+  for (std::int64_t d : dup) seen.erase(d);
+  return seen;
+}
+
+}  // namespace
+
+ProjectFile::ProjectFile(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+ProjectFile::ProjectFile(ProjectFile&&) noexcept = default;
+ProjectFile& ProjectFile::operator=(ProjectFile&&) noexcept = default;
+ProjectFile::~ProjectFile() = default;
+
+const fs::path& ProjectFile::path() const { return impl_->path; }
+
+ProjectFile ProjectFile::create(const fs::path& path, CreateMode mode) {
+  std::error_code ec;
+  if (fs::exists(path, ec)) {
+    if (mode == CreateMode::FailIfExists)
+      throw IoError(IoError::Kind::Write, display_path(path) + ": already exists");
+    if (fs::is_directory(path, ec))
+      throw IoError(IoError::Kind::Write, display_path(path) + ": is a folder");
+  }
+  if (mode == CreateMode::Overwrite) remove_with_journals(path);
+  try {
+    SqliteDb db(path, SqliteDb::Mode::Create);
+    configure_connection(db);
+    create_project_schema(db);
+    return ProjectFile(std::make_unique<Impl>(path, std::move(db)));
+  } catch (...) {
+    remove_with_journals(path);  // do not leave a half-initialised file behind
+    throw;
+  }
+}
+
+ProjectFile ProjectFile::open(const fs::path& path) {
+  check_project_file_header(path);
+  SqliteDb db(path, SqliteDb::Mode::OpenExisting);
+  configure_connection(db);
+  check_project_meta(db);
+  return ProjectFile(std::make_unique<Impl>(path, std::move(db)));
+}
+
+Project ProjectFile::load() const {
+  // A read transaction gives one consistent snapshot even if another connection writes meanwhile.
+  impl_->db.exec("BEGIN");
+  try {
+    Project p = read_project_rows(impl_->db);
+    impl_->db.exec("COMMIT");
+    return p;
+  } catch (...) {
+    impl_->db.exec_quietly("ROLLBACK");
+    throw;
+  }
+}
+
+void ProjectFile::save(const Project& project) {
+  SqliteDb& db = impl_->db;
+  {
+    std::set<std::string> names;
+    for (const SiteData& s : project.sites)
+      if (!names.insert(s.site.name).second)
+        throw IoError(IoError::Kind::Write, db.label() + ": two sites are named '" + s.site.name + "'");
+  }
+  SqliteTransaction tx(db);
+  // Children first is not needed (foreign keys cascade), but explicit deletes are clearer and fast.
+  db.exec("DELETE FROM walk_rooms; DELETE FROM waypoints; DELETE FROM walks; DELETE FROM fingerprint_samples; "
+          "DELETE FROM fingerprints; DELETE FROM rooms; DELETE FROM obstacles; DELETE FROM sites; "
+          "DELETE FROM calibrations;");
+  ProjectRowWriter rows(db);
+  {
+    SqliteStatement st = db.prepare("UPDATE meta SET value = ?1 WHERE key = 'project_name'");
+    st.bind(1, project.name).run();
+  }
+
+  std::vector<const Fingerprint*> all_fps;
+  std::vector<const Walk*> all_walks;
+  std::vector<const CalibrationRecord*> all_cals;
+  for (const SiteData& s : project.sites) {
+    for (const Fingerprint& f : s.fingerprints) all_fps.push_back(&f);
+    for (const Walk& w : s.walks) all_walks.push_back(&w);
+  }
+  for (const CalibrationRecord& c : project.calibrations) all_cals.push_back(&c);
+  const std::set<std::int64_t> keep_fp = unique_ids(all_fps), keep_walk = unique_ids(all_walks),
+                               keep_cal = unique_ids(all_cals);
+
+  // Two passes per table: rows keeping their id go first, so an auto-assigned id (max + 1) can
+  // never collide with an explicit one inserted later. Order is kept by the seq column.
+  std::vector<std::int64_t> site_ids;
+  for (std::size_t i = 0; i < project.sites.size(); ++i)
+    site_ids.push_back(rows.insert_site(project.sites[i].site, static_cast<std::int64_t>(i)));
+  for (const bool explicit_pass : {true, false}) {
+    for (std::size_t i = 0; i < project.sites.size(); ++i) {
+      const SiteData& s = project.sites[i];
+      for (std::size_t k = 0; k < s.fingerprints.size(); ++k) {
+        const Fingerprint& f = s.fingerprints[k];
+        if (keep_fp.count(f.id) != static_cast<std::size_t>(explicit_pass)) continue;
+        rows.insert_fingerprint(site_ids[i], static_cast<std::int64_t>(k), f, explicit_pass ? f.id : 0);
+      }
+      for (std::size_t k = 0; k < s.walks.size(); ++k) {
+        const Walk& w = s.walks[k];
+        if (keep_walk.count(w.id) != static_cast<std::size_t>(explicit_pass)) continue;
+        rows.insert_walk(site_ids[i], static_cast<std::int64_t>(k), w, explicit_pass ? w.id : 0);
+      }
+    }
+    for (std::size_t k = 0; k < project.calibrations.size(); ++k) {
+      const CalibrationRecord& c = project.calibrations[k];
+      if (keep_cal.count(c.id) != static_cast<std::size_t>(explicit_pass)) continue;
+      rows.put_calibration(static_cast<std::int64_t>(k), c, explicit_pass ? c.id : 0);
+    }
+  }
+  tx.commit();
+}
+
+void ProjectFile::add_site(const Site& site) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  rows.insert_site(site, rows.next_seq("sites", std::nullopt));
+  tx.commit();
+}
+
+void ProjectFile::update_site(const Site& site) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  rows.update_site(require_site(rows, impl_->db, site.name), site);
+  tx.commit();
+}
+
+void ProjectFile::delete_site(const std::string& site_name) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  SqliteStatement st = impl_->db.prepare("DELETE FROM sites WHERE id = ?1");
+  st.bind(1, require_site(rows, impl_->db, site_name)).run();
+  tx.commit();
+}
+
+std::int64_t ProjectFile::add_fingerprint(const std::string& site_name, Fingerprint& fp) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  const std::int64_t site_id = require_site(rows, impl_->db, site_name);
+  const std::int64_t id = rows.insert_fingerprint(site_id, rows.next_seq("fingerprints", site_id), fp, 0);
+  tx.commit();
+  fp.id = id;  // only after the commit: a failed add leaves the caller's fingerprint untouched
+  return id;
+}
+
+void ProjectFile::update_fingerprint(const Fingerprint& fp) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  if (fp.id <= 0 || !rows.update_fingerprint(fp))
+    throw IoError(IoError::Kind::Write, impl_->db.label() + ": there is no fingerprint with id " + std::to_string(fp.id));
+  tx.commit();
+}
+
+void ProjectFile::delete_fingerprint(std::int64_t id) {
+  SqliteTransaction tx(impl_->db);
+  SqliteStatement st = impl_->db.prepare("DELETE FROM fingerprints WHERE id = ?1");
+  st.bind(1, id).run();
+  if (impl_->db.changes() == 0)
+    throw IoError(IoError::Kind::Write, impl_->db.label() + ": there is no fingerprint with id " + std::to_string(id));
+  tx.commit();
+}
+
+std::int64_t ProjectFile::add_walk(const std::string& site_name, Walk& walk) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  const std::int64_t site_id = require_site(rows, impl_->db, site_name);
+  const std::int64_t id = rows.insert_walk(site_id, rows.next_seq("walks", site_id), walk, 0);
+  tx.commit();
+  walk.id = id;
+  return id;
+}
+
+void ProjectFile::delete_walk(std::int64_t id) {
+  SqliteTransaction tx(impl_->db);
+  SqliteStatement st = impl_->db.prepare("DELETE FROM walks WHERE id = ?1");
+  st.bind(1, id).run();
+  if (impl_->db.changes() == 0)
+    throw IoError(IoError::Kind::Write, impl_->db.label() + ": there is no walk with id " + std::to_string(id));
+  tx.commit();
+}
+
+void ProjectFile::save_calibration(CalibrationRecord& record) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  std::int64_t seq = rows.next_seq("calibrations", std::nullopt);
+  if (record.id > 0) {
+    SqliteStatement st = impl_->db.prepare("SELECT seq FROM calibrations WHERE id = ?1");
+    st.bind(1, record.id);
+    if (st.step()) seq = st.column_int64(0);  // replacing keeps its place in the list
+  }
+  const std::int64_t id = rows.put_calibration(seq, record, record.id);
+  tx.commit();
+  record.id = id;
+}
+
+void ProjectFile::set_project_name(const std::string& name) {
+  SqliteTransaction tx(impl_->db);
+  SqliteStatement st = impl_->db.prepare("UPDATE meta SET value = ?1 WHERE key = 'project_name'");
+  st.bind(1, name).run();
+  tx.commit();
+}
+
+Project load_project(const fs::path& path) { return ProjectFile::open(path).load(); }
+
+void save_project(const Project& project, const fs::path& path) {
+  require_parent_folder(path);
+  const fs::path temp = temp_path_beside(path);
+  try {
+    {
+      ProjectFile file = ProjectFile::create(temp, ProjectFile::CreateMode::Overwrite);
+      file.save(project);
+    }  // closed here: SQLite has synced the committed data to disk before the rename
+    replace_file(temp, path);
+  } catch (...) {
+    remove_with_journals(temp);
+    throw;
+  }
+}
+
+}  // namespace lodestone

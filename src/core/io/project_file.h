@@ -1,0 +1,79 @@
+// The *.lodestone project file: one SQLite database holding sites (plan, rooms, obstacles),
+// fingerprints with their raw samples, walks and calibrations. Schema: io/project_schema.cpp.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "survey/project.h"
+
+namespace lodestone {
+
+// An open project file. Every write method runs in one transaction: after an exception the file
+// is exactly as before the call. Rollback journal (not WAL), so the project stays one single file
+// that can be copied or mailed. Move-only; the file closes when the object is destroyed.
+//
+// Ids: Fingerprint::id, Walk::id and CalibrationRecord::id are the file's row ids. The add_*
+// methods set them; save() keeps every non-zero id that is unique in its table and assigns new
+// ones to the rest (load() after save() shows them). Ids are never reused after a delete.
+class ProjectFile {
+ public:
+  enum class CreateMode { FailIfExists, Overwrite };
+
+  // A new, empty project. FailIfExists: IoError Write if `path` exists.
+  static ProjectFile create(const std::filesystem::path& path, CreateMode mode = CreateMode::FailIfExists);
+  // An existing project. IoError NotFound (missing), NotLodestone (not SQLite, or SQLite without
+  // the Lodestone meta table), NewerVersion (schema > 1), Corrupt (empty, cut off, damaged).
+  static ProjectFile open(const std::filesystem::path& path);
+
+  ProjectFile(ProjectFile&&) noexcept;
+  ProjectFile& operator=(ProjectFile&&) noexcept;
+  ProjectFile(const ProjectFile&) = delete;
+  ProjectFile& operator=(const ProjectFile&) = delete;
+  ~ProjectFile();
+
+  const std::filesystem::path& path() const;
+
+  // Everything in the file, sites/fingerprints/walks/calibrations in stored order.
+  Project load() const;
+  // Replaces the whole content with `project` (one transaction). Site names must be unique.
+  void save(const Project& project);
+
+  // A new site with its plan, rooms, obstacles (no fingerprints or walks). IoError Write if the
+  // name is taken.
+  void add_site(const Site& site);
+  // Replaces the stored site of the same name (plan, rooms, obstacles, geo, grid), keeping its
+  // fingerprints and walks.
+  void update_site(const Site& site);
+  void delete_site(const std::string& site_name);  // with its fingerprints and walks
+
+  // Appends one fingerprint (with its raw samples) to the named site; sets and returns fp.id.
+  std::int64_t add_fingerprint(const std::string& site_name, Fingerprint& fp);
+  // Rewrites the fingerprint with id fp.id (values and samples). IoError Write if there is none.
+  void update_fingerprint(const Fingerprint& fp);
+  void delete_fingerprint(std::int64_t id);  // IoError Write if there is none
+
+  // Appends a walk to the named site; sets and returns walk.id.
+  std::int64_t add_walk(const std::string& site_name, Walk& walk);
+  void delete_walk(std::int64_t id);
+
+  // Inserts (id 0: a new id is set in `record`) or replaces the calibration with record.id.
+  void save_calibration(CalibrationRecord& record);
+
+  void set_project_name(const std::string& name);
+
+ private:
+  struct Impl;
+  explicit ProjectFile(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// ProjectFile::open(path).load().
+Project load_project(const std::filesystem::path& path);
+// Writes `project` into a new temp file in the same folder, then renames it over `path`: a crash
+// or a full disk never leaves a half-written project (the old file stays intact until the rename).
+void save_project(const Project& project, const std::filesystem::path& path);
+
+}  // namespace lodestone
