@@ -1,5 +1,5 @@
-// exp(x) for x in [-700, 0] (the measurement model uses [-40, 0]), for scalars and for GCC/Clang vectors of four doubles, so the
-// measurement model's hot loop runs four lanes at a time (SSE2 pairs, or AVX2 where available):
+// exp(x) for x in [-700, 0] (the measurement model uses [-40, 0]), for scalars and for GCC/Clang vectors of two or four doubles, so
+// the measurement model's hot loop runs two lanes (SSE2) or four (AVX2) at a time:
 // x = k ln2 + r with |r| <= ln2/2, a degree-11 Taylor polynomial for e^r (relative error below
 // 1e-14, far under the kernel's own uncertainty), and 2^k built in the exponent bits with the
 // round-by-adding-1.5*2^52 trick, which needs no double-to-integer conversion instruction.
@@ -16,7 +16,10 @@
 
 namespace lodestone {
 
-// Four lanes: one AVX register where the caller is compiled for AVX2, two SSE2 registers otherwise.
+// Two lanes (one SSE2 register, the x86-64 baseline) and four lanes (one AVX2 register: used only in
+// functions compiled for AVX2, since GCC lowers four-lane vectors on SSE2 badly).
+using Double2 = double __attribute__((vector_size(16)));
+using Int2 = std::int64_t __attribute__((vector_size(16)));
 using Double4 = double __attribute__((vector_size(32)));
 using Int4 = std::int64_t __attribute__((vector_size(32)));
 
@@ -45,6 +48,7 @@ template <typename D, typename I>
 }
 
 inline double exp_nonpositive(double x) { return exp_nonpositive_impl<double, std::int64_t>(x); }
+[[gnu::always_inline]] inline Double2 exp_nonpositive(Double2 x) { return exp_nonpositive_impl<Double2, Int2>(x); }
 [[gnu::always_inline]] inline Double4 exp_nonpositive(Double4 x) { return exp_nonpositive_impl<Double4, Int4>(x); }
 
 }  // namespace lodestone

@@ -42,18 +42,25 @@ void MeasurementModel::log_likelihood(const ComponentValues& z, std::vector<doub
 
 namespace {
 
-// The hot path (one localization against 10^4 fingerprints in well under 30 us) runs on four-lane
-// vectors in three passes: the log-likelihood with the components fused, its maximum, then exp with
-// the normaliser and the position moments fused. On x86-64 each kernel is also compiled for AVX2 and
-// picked at load time; lanes and the scalar tail are combined in a fixed order and nothing is
-// contracted into FMA (ISO C++ mode), so every machine gives bit-identical results.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(__SANITIZE_ADDRESS__)
-#define LODESTONE_KERNEL [[gnu::target_clones("avx2", "default")]]
+// The hot path (one localization against 10^4 fingerprints in about 30 us) runs on vectors in three
+// passes: the log-likelihood with the components fused, its maximum, then exp with the normaliser
+// and the position moments fused. Each pass is a template over the lane type, instantiated for
+// SSE2 (two lanes, every x86-64) and, in optimised x86-64 GCC builds, for AVX2 (four lanes) chosen
+// at run time. Nothing is contracted into FMA (ISO C++ mode) and lanes are combined in a fixed order,
+// so a machine always gives the same result; SSE2 and AVX2 machines differ only by rounding in the
+// sums' order (about 1e-15 relative).
+// (The AVX2 variant is left out of unoptimised builds: GCC 12 at -O0 miscompiled it.)
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__OPTIMIZE__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define LODESTONE_AVX2_KERNELS 1
 #else
-#define LODESTONE_KERNEL
+#define LODESTONE_AVX2_KERNELS 0
 #endif
 
 constexpr double kCutoff = -40.0;  // e^-40 = 4e-18: cannot change a double sum of up to 10^6 terms
+
+template <typename V>
+constexpr size_t lanes = sizeof(V) / sizeof(double);
 
 template <typename V>
 [[gnu::always_inline]] inline V load(const double* p) {
@@ -62,51 +69,73 @@ template <typename V>
   return v;
 }
 
+template <typename V>
+[[gnu::always_inline]] inline V splat(double x) {
+  V v;
+  for (size_t k = 0; k < lanes<V>; ++k) v[k] = x;
+  return v;
+}
+
 struct Sums {
   double w = 0, x = 0, y = 0, xx = 0, yy = 0, xy = 0;
 };
 
-LODESTONE_KERNEL void log_likelihood_kernel(const double* c0, const double* c1, const double* c2, double z0, double z1,
-                                            double z2, double s0, double s1, double s2, double* w, size_t n) {
-  const size_t n4 = n & ~size_t{3};
-  for (size_t i = 0; i < n4; i += 4) {
-    const Double4 a = load<Double4>(c0 + i) - z0, b = load<Double4>(c1 + i) - z1, c = load<Double4>(c2 + i) - z2;
-    const Double4 l = -(a * a * s0 + b * b * s1 + c * c * s2);
+struct KernelArgs {
+  const double* col[3];
+  double z[3];
+  double scale[3];
+  const double* xs;
+  const double* ys;
+};
+
+// Each pass copies its arguments by value: writes through w could otherwise alias them, forcing a
+// reload in every iteration.
+template <typename V>
+[[gnu::always_inline]] inline void log_likelihood_pass(const KernelArgs a, double* w, size_t n) {
+  constexpr size_t L = lanes<V>;
+  const size_t nv = n - n % L;
+  for (size_t i = 0; i < nv; i += L) {
+    const V d0 = load<V>(a.col[0] + i) - a.z[0], d1 = load<V>(a.col[1] + i) - a.z[1],
+            d2 = load<V>(a.col[2] + i) - a.z[2];
+    const V l = -(d0 * d0 * a.scale[0] + d1 * d1 * a.scale[1] + d2 * d2 * a.scale[2]);
     __builtin_memcpy(w + i, &l, sizeof l);
   }
-  for (size_t i = n4; i < n; ++i) {
-    const double a = c0[i] - z0, b = c1[i] - z1, c = c2[i] - z2;
-    w[i] = -(a * a * s0 + b * b * s1 + c * c * s2);
+  for (size_t i = nv; i < n; ++i) {
+    const double d0 = a.col[0][i] - a.z[0], d1 = a.col[1][i] - a.z[1], d2 = a.col[2][i] - a.z[2];
+    w[i] = -(d0 * d0 * a.scale[0] + d1 * d1 * a.scale[1] + d2 * d2 * a.scale[2]);
   }
 }
 
-LODESTONE_KERNEL double max_kernel(const double* w, size_t n) {
+template <typename V>
+[[gnu::always_inline]] inline double max_pass(const double* w, size_t n) {
+  constexpr size_t L = lanes<V>;
   const double neg_inf = -std::numeric_limits<double>::infinity();
-  const size_t n4 = n & ~size_t{3};
-  Double4 m = {neg_inf, neg_inf, neg_inf, neg_inf};
-  for (size_t i = 0; i < n4; i += 4) {
-    const Double4 l = load<Double4>(w + i);
+  const size_t nv = n - n % L;
+  V m = splat<V>(neg_inf);
+  for (size_t i = 0; i < nv; i += L) {
+    const V l = load<V>(w + i);
     m = l > m ? l : m;  // NaN never wins
   }
   double best = neg_inf;
-  for (int k = 0; k < 4; ++k) best = m[k] > best ? m[k] : best;
-  for (size_t i = n4; i < n; ++i) best = w[i] > best ? w[i] : best;
+  for (size_t k = 0; k < L; ++k) best = m[k] > best ? m[k] : best;
+  for (size_t i = nv; i < n; ++i) best = w[i] > best ? w[i] : best;
   return best;
 }
 
-LODESTONE_KERNEL Sums weight_kernel(double* w, const double* xs, const double* ys, double x0, double y0, double best,
-                                    size_t n) {
-  const size_t n4 = n & ~size_t{3};
-  const Double4 zero = {0, 0, 0, 0};
-  const Double4 floor4 = zero + kCutoff;
-  Double4 s0 = zero, sx = zero, sy = zero, sxx = zero, syy = zero, sxy = zero;
-  for (size_t i = 0; i < n4; i += 4) {
-    const Double4 d = load<Double4>(w + i) - best;
-    const auto valid = d > floor4;  // false for NaN and -inf
-    const Double4 e = exp_nonpositive(valid ? d : floor4);
-    const Double4 wt = valid ? e : zero;
+template <typename V>
+[[gnu::always_inline]] inline Sums weight_pass(const KernelArgs a, double* w, double x0, double y0, double best,
+                                               size_t n) {
+  constexpr size_t L = lanes<V>;
+  const size_t nv = n - n % L;
+  const V zero = splat<V>(0.0), floor = splat<V>(kCutoff);
+  V s0 = zero, sx = zero, sy = zero, sxx = zero, syy = zero, sxy = zero;
+  for (size_t i = 0; i < nv; i += L) {
+    const V d = load<V>(w + i) - best;
+    const auto valid = d > floor;  // false for NaN and -inf
+    const V e = exp_nonpositive(valid ? d : floor);
+    const V wt = valid ? e : zero;
     __builtin_memcpy(w + i, &wt, sizeof wt);
-    const Double4 x = load<Double4>(xs + i) - x0, y = load<Double4>(ys + i) - y0;
+    const V x = load<V>(a.xs + i) - x0, y = load<V>(a.ys + i) - y0;
     s0 += wt;
     sx += wt * x;
     sy += wt * y;
@@ -115,7 +144,7 @@ LODESTONE_KERNEL Sums weight_kernel(double* w, const double* xs, const double* y
     sxy += wt * x * y;
   }
   Sums t;
-  for (int k = 0; k < 4; ++k) {
+  for (size_t k = 0; k < L; ++k) {
     t.w += s0[k];
     t.x += sx[k];
     t.y += sy[k];
@@ -123,11 +152,11 @@ LODESTONE_KERNEL Sums weight_kernel(double* w, const double* xs, const double* y
     t.yy += syy[k];
     t.xy += sxy[k];
   }
-  for (size_t i = n4; i < n; ++i) {
+  for (size_t i = nv; i < n; ++i) {
     const double d = w[i] - best;
     const double wt = d > kCutoff ? exp_nonpositive(d) : 0.0;
     w[i] = wt;
-    const double x = xs[i] - x0, y = ys[i] - y0;
+    const double x = a.xs[i] - x0, y = a.ys[i] - y0;
     t.w += wt;
     t.x += wt * x;
     t.y += wt * y;
@@ -136,6 +165,46 @@ LODESTONE_KERNEL Sums weight_kernel(double* w, const double* xs, const double* y
     t.xy += wt * x * y;
   }
   return t;
+}
+
+void log_likelihood_sse2(const KernelArgs& a, double* w, size_t n) { log_likelihood_pass<Double2>(a, w, n); }
+double max_sse2(const double* w, size_t n) { return max_pass<Double2>(w, n); }
+Sums weight_sse2(const KernelArgs& a, double* w, double x0, double y0, double best, size_t n) {
+  return weight_pass<Double2>(a, w, x0, y0, best, n);
+}
+#if LODESTONE_AVX2_KERNELS
+[[gnu::target("avx2")]] void log_likelihood_avx2(const KernelArgs& a, double* w, size_t n) {
+  log_likelihood_pass<Double4>(a, w, n);
+}
+[[gnu::target("avx2")]] double max_avx2(const double* w, size_t n) { return max_pass<Double4>(w, n); }
+[[gnu::target("avx2")]] Sums weight_avx2(const KernelArgs& a, double* w, double x0, double y0, double best, size_t n) {
+  return weight_pass<Double4>(a, w, x0, y0, best, n);
+}
+bool use_avx2() {
+  static const bool yes = __builtin_cpu_supports("avx2");
+  return yes;
+}
+#else
+constexpr bool use_avx2() { return false; }
+#endif
+
+void log_likelihood_kernel(const KernelArgs& a, double* w, size_t n) {
+#if LODESTONE_AVX2_KERNELS
+  if (use_avx2()) return log_likelihood_avx2(a, w, n);
+#endif
+  log_likelihood_sse2(a, w, n);
+}
+double max_kernel(const double* w, size_t n) {
+#if LODESTONE_AVX2_KERNELS
+  if (use_avx2()) return max_avx2(w, n);
+#endif
+  return max_sse2(w, n);
+}
+Sums weight_kernel(const KernelArgs& a, double* w, double x0, double y0, double best, size_t n) {
+#if LODESTONE_AVX2_KERNELS
+  if (use_avx2()) return weight_avx2(a, w, x0, y0, best, n);
+#endif
+  return weight_sse2(a, w, x0, y0, best, n);
 }
 
 }  // namespace
@@ -150,22 +219,24 @@ PosteriorMoments MeasurementModel::posterior(const ComponentValues& z, std::vect
   const double inv_two_var = 1.0 / (2.0 * params_.sigma_ut * params_.sigma_ut);
 
   // l_i = -sum_c (z_c - m_ic)^2 / (2 sigma^2) over up to three components (unused slots weigh 0).
-  std::array<const double*, 3> col{};
-  std::array<double, 3> zc{}, scale{};
+  KernelArgs args{};
   for (size_t k = 0; k < 3; ++k) {
     if (k < comps_.size()) {
-      zc[k] = value(z, comps_[k]);
-      if (!std::isfinite(zc[k]))
+      args.z[k] = value(z, comps_[k]);
+      if (!std::isfinite(args.z[k]))
         throw std::invalid_argument("the reading has no finite " + std::string(component_name(comps_[k])) +
                                     " component");
-      col[k] = db_.column(comps_[k]).data();
-      scale[k] = inv_two_var;
+      args.col[k] = db_.column(comps_[k]).data();
+      args.scale[k] = inv_two_var;
     } else {
-      col[k] = col[0];
-      zc[k] = zc[0];
+      args.col[k] = args.col[0];
+      args.z[k] = args.z[0];
+      args.scale[k] = 0.0;
     }
   }
-  log_likelihood_kernel(col[0], col[1], col[2], zc[0], zc[1], zc[2], scale[0], scale[1], scale[2], w, n);
+  args.xs = db_.xs().data();
+  args.ys = db_.ys().data();
+  log_likelihood_kernel(args, w, n);
   // Masked fingerprints and the excluded one get -inf; one with a missing (NaN) component loses
   // every comparison, so it is never the best, and gets weight 0.
   if (mask)
@@ -179,7 +250,7 @@ PosteriorMoments MeasurementModel::posterior(const ComponentValues& z, std::vect
   while (!(w[best_i] == best)) ++best_i;
 
   const double x0 = db_.x(best_i), y0 = db_.y(best_i);
-  const Sums t = weight_kernel(w, db_.xs().data(), db_.ys().data(), x0, y0, best, n);
+  const Sums t = weight_kernel(args, w, x0, y0, best, n);
   const double inv = 1.0 / t.w;  // t.w >= 1: the best term is exp(0)
   Eigen::Map<Eigen::ArrayXd>(w, static_cast<Eigen::Index>(n)) *= inv;
   PosteriorMoments m;

@@ -1,0 +1,17 @@
+# The lodestone GUI. The pages, views and main window are a static library (lodestone_gui) so the
+# offscreen tests in tests/app build the very same widgets; the executable is only main.cpp.
+add_library(lodestone_gui STATIC
+  main_window.cpp
+  floor_plan_page.cpp
+  floor_plan_view.cpp
+  color_legend.cpp
+  evaluation_page.cpp
+  error_cdf_chart.cpp
+)
+target_include_directories(lodestone_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lodestone_gui PUBLIC lodestone_models Qt6::Widgets Qt6::Charts PRIVATE lodestone_flags)
+
+add_executable(lodestone main.cpp)
+target_compile_definitions(lodestone PRIVATE LODESTONE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(lodestone PRIVATE lodestone_gui lodestone_flags)
+install(TARGETS lodestone RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,66 @@
+// FloorPlanView: the floor plan canvas. Draws the plan image (or the room outlines), the heatmap
+// image scaled to site metres, room names, slashes over unsurveyed cells (the paper's Figure 7)
+// and a scale bar; zooms with the wheel and pans by dragging. Scene units are metres with y
+// flipped (scene y = -site y), because QGraphicsView's y grows downwards.
+#pragma once
+
+#include <optional>
+
+#include <QGraphicsView>
+#include <QList>
+#include <QPointF>
+
+class QGraphicsItem;
+class QGraphicsPixmapItem;
+class QGraphicsEllipseItem;
+class QGraphicsPathItem;
+
+namespace lodestone::models {
+class FloorPlanModel;
+class HeatmapModel;
+}  // namespace lodestone::models
+
+namespace lodestone::app {
+
+class FloorPlanView : public QGraphicsView {
+  Q_OBJECT
+
+ public:
+  FloorPlanView(models::FloorPlanModel* plan, models::HeatmapModel* heatmap, QWidget* parent = nullptr);
+
+  static QPointF toScene(const QPointF& site) { return {site.x(), -site.y()}; }
+  static QPointF toSite(const QPointF& scene) { return {scene.x(), -scene.y()}; }
+
+  QGraphicsPixmapItem* heatmapItem() const { return heatmap_item_; }
+  const QGraphicsPathItem* fingerprintMarkers() const { return points_; }
+  // Marks one position (a selected fingerprint) and scrolls it into view; nullopt clears it.
+  void setHighlight(const std::optional<QPointF>& site);
+  double pixelsPerMetre() const;
+
+ public slots:
+  void fitSite();  // shows the whole site; the view keeps fitting on resize until the user zooms
+
+ signals:
+  void hovered(const QPointF& site);  // site metres under the mouse
+
+ protected:
+  void wheelEvent(QWheelEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void drawForeground(QPainter* painter, const QRectF& rect) override;
+
+ private:
+  void rebuildPlan();
+  void updateHeatmap();
+
+  models::FloorPlanModel* plan_;
+  models::HeatmapModel* heatmap_;
+  QList<QGraphicsItem*> plan_items_;  // everything rebuildPlan() made
+  QGraphicsPixmapItem* heatmap_item_ = nullptr;
+  QGraphicsPathItem* points_ = nullptr;  // fingerprint positions, owned by plan_items_
+  QGraphicsEllipseItem* highlight_ = nullptr;
+  bool auto_fit_ = true;
+};
+
+}  // namespace lodestone::app

@@ -1,0 +1,35 @@
+// The lodestone GUI: opens the project named on the command line, or the built-in demo site.
+#include <QApplication>
+#include <QCommandLineParser>
+
+#include "main_window.h"
+#include "project_model.h"
+
+int main(int argc, char** argv) {
+  QApplication app(argc, argv);
+  QApplication::setOrganizationName(QStringLiteral("Lodestone"));
+  QApplication::setApplicationName(QStringLiteral("Lodestone"));
+  QApplication::setApplicationVersion(QStringLiteral(LODESTONE_VERSION));
+
+  QCommandLineParser cli;
+  cli.setApplicationDescription(QApplication::translate("main", "Geomagnetic indoor surveying and localization"));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  cli.addPositionalArgument(QStringLiteral("project"),
+                            QApplication::translate("main", "Project file to open (default: the demo site)"));
+  cli.process(app);
+
+  lodestone::models::ProjectModel project;
+  const QString path = cli.positionalArguments().value(0);
+  QString error;
+  const bool loaded = !path.isEmpty() && project.loadFile(path, &error);
+  if (!loaded) project.loadDemo();
+
+  lodestone::app::MainWindow window(&project);
+  window.show();
+  if (!path.isEmpty() && !loaded)
+    window.showError(QApplication::translate("main", "Cannot open project"),
+                     error + QStringLiteral("\n\n") +
+                         QApplication::translate("main", "Showing the built-in demo site instead."));
+  return app.exec();
+}

@@ -1,0 +1,153 @@
+// MainWindow: page navigation, file actions with clear error dialogs, and site selection.
+#include "main_window.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QListWidget>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSignalBlocker>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QToolBar>
+
+#include "evaluation_page.h"
+#include "floor_plan_page.h"
+#include "project_model.h"
+
+namespace lodestone::app {
+
+namespace {
+QString fileFilter() {
+  return QObject::tr("Lodestone projects (*.lodestone);;All files (*)");
+}
+}  // namespace
+
+MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWindow(parent), project_(project) {
+  setObjectName(QStringLiteral("mainWindow"));
+  nav_ = new QListWidget(this);
+  nav_->setObjectName(QStringLiteral("pageList"));
+  nav_->setSizePolicy(QSizePolicy::Fixed, QSizePolicy::Expanding);
+  nav_->setFixedWidth(nav_->fontMetrics().horizontalAdvance(QStringLiteral("Calibration  ")) + 32);
+  pages_ = new QStackedWidget(this);
+  auto* central = new QWidget(this);
+  auto* layout = new QHBoxLayout(central);
+  layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(nav_);
+  layout->addWidget(pages_, 1);
+  setCentralWidget(central);
+  connect(nav_, &QListWidget::currentRowChanged, pages_, &QStackedWidget::setCurrentIndex);
+
+  auto* bar = addToolBar(tr("Site"));
+  bar->setObjectName(QStringLiteral("siteToolBar"));
+  bar->setMovable(false);
+  bar->addWidget(new QLabel(tr("Site: "), bar));
+  site_ = new QComboBox(bar);
+  site_->setObjectName(QStringLiteral("siteSelector"));
+  site_->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+  bar->addWidget(site_);
+  connect(site_, &QComboBox::currentIndexChanged, project_, &models::ProjectModel::setCurrentSiteIndex);
+
+  status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("siteStatus"));
+  statusBar()->addPermanentWidget(status_);
+  buildMenus();
+
+  floorPlan_ = new FloorPlanPage(project_, this);
+  addPage(floorPlan_, tr("Floor plan"));
+  evaluation_ = new EvaluationPage(project_, this);
+  addPage(evaluation_, tr("Evaluation"));
+  nav_->setCurrentRow(0);
+
+  connect(project_, &models::ProjectModel::projectChanged, this, &MainWindow::updateSites);
+  connect(project_, &models::ProjectModel::siteChanged, this, &MainWindow::updateStatus);
+  updateSites();
+  updateStatus();
+  resize(1280, 800);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* open = file->addAction(tr("&Open\u2026"), this, &MainWindow::open);
+  open->setShortcut(QKeySequence::Open);
+  QAction* saveAs = file->addAction(tr("Save &As\u2026"), this, &MainWindow::saveAs);
+  saveAs->setShortcut(QKeySequence::SaveAs);
+  if (!models::ProjectModel::canReadWriteFiles()) {
+    const QString why = tr("This build of Lodestone cannot read or write project files.");
+    for (QAction* a : {open, saveAs}) {
+      a->setEnabled(false);
+      a->setStatusTip(why);
+    }
+  }
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
+  quit->setShortcut(QKeySequence::Quit);
+}
+
+void MainWindow::addPage(QWidget* page, const QString& title) {
+  pages_->addWidget(page);
+  nav_->addItem(title);
+}
+
+void MainWindow::showPage(QWidget* page) {
+  const int i = pages_->indexOf(page);
+  if (i >= 0) nav_->setCurrentRow(i);
+}
+
+bool MainWindow::openFile(const QString& path) {
+  QString error;
+  if (project_->loadFile(path, &error)) return true;
+  showError(tr("Cannot open project"), error);
+  return false;
+}
+
+void MainWindow::showError(const QString& title, const QString& message) {
+  QMessageBox::warning(this, title, message);
+}
+
+void MainWindow::open() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), fileFilter());
+  if (!path.isEmpty()) openFile(path);
+}
+
+void MainWindow::saveAs() {
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project as"), project_->filePath(), fileFilter());
+  if (path.isEmpty()) return;
+  if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".lodestone");
+  QString error;
+  if (!project_->saveFile(path, &error)) showError(tr("Cannot save project"), error);
+}
+
+void MainWindow::updateSites() {
+  {
+    const QSignalBlocker block(site_);
+    site_->clear();
+    site_->addItems(project_->siteNames());
+    site_->setCurrentIndex(project_->currentSiteIndex());
+  }
+  const QString file = project_->filePath();
+  setWindowTitle(file.isEmpty() ? tr("%1 \u2014 Lodestone").arg(project_->projectName())
+                                : tr("%1 \u2014 Lodestone").arg(QFileInfo(file).fileName()));
+  updateStatus();
+}
+
+void MainWindow::updateStatus() {
+  {
+    const QSignalBlocker block(site_);
+    site_->setCurrentIndex(project_->currentSiteIndex());
+  }
+  if (project_->currentSiteIndex() < 0) {
+    status_->setText(tr("No site"));
+    return;
+  }
+  const int n = project_->fingerprintCount();
+  status_->setText(n == 1 ? tr("Site %1 \u2014 1 fingerprint").arg(project_->currentSiteName())
+                          : tr("Site %1 \u2014 %2 fingerprints").arg(project_->currentSiteName()).arg(n));
+}
+
+}  // namespace lodestone::app

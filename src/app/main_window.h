@@ -1,0 +1,55 @@
+// MainWindow: a side list of workflow pages over a QStackedWidget, the File menu, a site selector
+// and a status bar with the site and its fingerprint count. Pages plug in with addPage().
+#pragma once
+
+#include <QMainWindow>
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QStackedWidget;
+
+namespace lodestone::models {
+class ProjectModel;
+}
+
+namespace lodestone::app {
+
+class EvaluationPage;
+class FloorPlanPage;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  explicit MainWindow(models::ProjectModel* project, QWidget* parent = nullptr);
+
+  // Appends a page to the side list; later workflow steps (sensor, calibration, survey, ...) use this.
+  void addPage(QWidget* page, const QString& title);
+  void showPage(QWidget* page);
+  FloorPlanPage* floorPlanPage() const { return floorPlan_; }
+  EvaluationPage* evaluationPage() const { return evaluation_; }
+
+  // Opens a project file; on failure explains why in a message box and keeps the current project.
+  bool openFile(const QString& path);
+  void showError(const QString& title, const QString& message);
+
+ private slots:
+  void open();
+  void saveAs();
+  void updateSites();
+  void updateStatus();
+
+ private:
+  void buildMenus();
+
+  models::ProjectModel* project_;
+  QListWidget* nav_;
+  QStackedWidget* pages_;
+  QComboBox* site_;
+  QLabel* status_;
+  FloorPlanPage* floorPlan_;
+  EvaluationPage* evaluation_;
+};
+
+}  // namespace lodestone::app

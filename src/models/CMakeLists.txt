@@ -1,0 +1,15 @@
+# lodestone_models: the Qt model layer over core state (Qt Core and Gui only, never Widgets). Views
+# talk to these models; the models own or borrow the core objects and emit the change signals.
+add_library(lodestone_models STATIC
+  project_model.cpp
+  floor_plan_model.cpp
+  heatmap_model.cpp
+  fingerprint_table_model.cpp
+  evaluation_model.cpp
+  field_statistics_model.cpp
+  component_names.cpp
+)
+target_include_directories(lodestone_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lodestone_models
+  PUBLIC lodestone_core lodestone_sensors Qt6::Core Qt6::Gui
+  PRIVATE lodestone_flags)

@@ -1,0 +1,65 @@
+// FloorPlanModel: the current site's geometry in Qt types for drawing: the floor-plan image and its
+// placement, rooms, obstacles, fingerprint positions and the unsurveyed grid cells (Figure 7 slashes).
+// All coordinates are site metres with y UP; a QRectF's top() is its minimum y. Views flip.
+#pragma once
+
+#include <QImage>
+#include <QList>
+#include <QObject>
+#include <QPolygonF>
+#include <QRectF>
+#include <QString>
+#include <QTransform>
+
+namespace lodestone::models {
+
+class ProjectModel;
+
+struct RoomShape {
+  QString name;
+  QPolygonF outline;
+  QPointF labelPosition;  // centre of the outline's bounding box
+};
+
+class FloorPlanModel : public QObject {
+  Q_OBJECT
+
+ public:
+  explicit FloorPlanModel(ProjectModel* project, QObject* parent = nullptr);
+
+  QString siteName() const { return siteName_; }
+  // The embedded plan image, or a null image when the site has none or it cannot be placed
+  // (not decodable, or the plan is not scaled yet).
+  const QImage& planImage() const { return planImage_; }
+  bool hasPlanImage() const { return !planImage_.isNull(); }
+  QTransform pixelToSite() const { return pixelToSite_; }   // image pixel (u, v) -> site metres
+  const QList<RoomShape>& rooms() const { return rooms_; }
+  const QList<QPolygonF>& obstacles() const { return obstacles_; }
+  const QList<QPointF>& fingerprintPositions() const { return fingerprints_; }
+  double gridCellSize() const { return cell_; }
+  // Grid cells (squares of the site's grid_cell_m, their corners on grid_origin + k * cell) whose
+  // centre lies in a room (or, without rooms, in the fingerprints' bounding box) and which hold no
+  // fingerprint or lie in an obstacle: "no measurement could be obtained here".
+  const QList<QRectF>& unsurveyedCells() const { return unsurveyed_; }
+  // Everything there is to draw: rooms, obstacles, fingerprints and the plan image.
+  QRectF bounds() const { return bounds_; }
+
+ signals:
+  void changed();
+
+ private:
+  void rebuild();
+
+  ProjectModel* project_;
+  QString siteName_;
+  QImage planImage_;
+  QTransform pixelToSite_;
+  QList<RoomShape> rooms_;
+  QList<QPolygonF> obstacles_;
+  QList<QPointF> fingerprints_;
+  QList<QRectF> unsurveyed_;
+  QRectF bounds_;
+  double cell_ = 1.0;
+};
+
+}  // namespace lodestone::models

@@ -1,0 +1,131 @@
+// HeatmapModel: core raster (cell_raster / idw_raster) -> core colorize -> QImage, recomputed when
+// the site or a display setting changes.
+#include "heatmap_model.h"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+
+#include "component_names.h"
+#include "field/colormap.h"
+#include "project_model.h"
+#include "survey/project.h"
+
+namespace lodestone::models {
+
+HeatmapModel::HeatmapModel(ProjectModel* project, QObject* parent) : QObject(parent), project_(project) {
+  params_.metres_per_pixel = 0.05;  // 20 pixels per 1 m cell: crisp cell edges, smooth room masks
+  connect(project_, &ProjectModel::siteChanged, this, &HeatmapModel::rebuild);
+  rebuild();
+}
+
+void HeatmapModel::setComponent(lodestone::Component c) {
+  if (c == component_) return;
+  component_ = c;
+  rebuild();
+}
+
+void HeatmapModel::setMode(Mode m) {
+  if (m == mode_) return;
+  mode_ = m;
+  rebuild();
+}
+
+void HeatmapModel::setAutoRange(bool on) {
+  if (on == autoRange_) return;
+  autoRange_ = on;
+  rebuild();
+}
+
+void HeatmapModel::setFixedRange(double lo, double hi) {
+  if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) return;
+  if (!autoRange_ && lo == fixedLo_ && hi == fixedHi_) return;
+  fixedLo_ = lo;
+  fixedHi_ = hi;
+  autoRange_ = false;
+  rebuild();
+}
+
+void HeatmapModel::setReversed(bool on) {
+  if (on == reversed_) return;
+  reversed_ = on;
+  rebuild();
+}
+
+void HeatmapModel::setResolution(double metresPerPixel) {
+  if (!(metresPerPixel > 0.0) || metresPerPixel == params_.metres_per_pixel) return;
+  params_.metres_per_pixel = metresPerPixel;
+  rebuild();
+}
+
+QString HeatmapModel::title() const {
+  return tr("%1 [%2]").arg(componentLabel(component_), fieldUnit());
+}
+
+bool HeatmapModel::componentAvailable(lodestone::Component c) const {
+  const auto* sd = project_->currentSite();
+  if (!sd) return false;
+  for (const auto& fp : sd->fingerprints)
+    if (std::isfinite(value(fp.mean, c))) return true;
+  return false;
+}
+
+double HeatmapModel::valueAt(const QPointF& site) const {
+  const lodestone::Raster& r = raster_;
+  if (r.width <= 0 || r.height <= 0) return std::numeric_limits<double>::quiet_NaN();
+  const int col = static_cast<int>(std::floor((site.x() - r.origin_x) / r.metres_per_pixel));
+  const int row = r.height - 1 - static_cast<int>(std::floor((site.y() - r.origin_y) / r.metres_per_pixel));
+  if (col < 0 || col >= r.width || row < 0 || row >= r.height) return std::numeric_limits<double>::quiet_NaN();
+  return r.at(col, row);
+}
+
+QColor HeatmapModel::rampColor(double t) const {
+  const lodestone::Rgba c = lodestone::viridis(t, reversed_);
+  return QColor(c.r, c.g, c.b, c.a);
+}
+
+QColor HeatmapModel::colorForValue(double v) const {
+  if (!std::isfinite(v)) return QColor(Qt::transparent);
+  const double span = hi_ > lo_ ? hi_ - lo_ : 1.0;  // as core colorize()
+  return rampColor((v - lo_) / span);
+}
+
+void HeatmapModel::rebuild() {
+  raster_ = lodestone::Raster{};
+  image_ = QImage();
+  siteRect_ = QRectF();
+  hasData_ = false;
+  error_.clear();
+  const auto* sd = project_->currentSite();
+  if (!sd) {
+    error_ = tr("No site is open.");
+    emit changed();
+    return;
+  }
+  try {
+    raster_ = mode_ == Mode::Cells ? lodestone::cell_raster(sd->fingerprints, sd->site, component_, params_)
+                                   : lodestone::idw_raster(sd->fingerprints, sd->site, component_, params_);
+  } catch (const std::exception& e) {
+    error_ = QString::fromStdString(e.what());
+    emit changed();
+    return;
+  }
+  const double rmin = raster_.min_value(), rmax = raster_.max_value();
+  hasData_ = std::isfinite(rmin);
+  if (!hasData_) error_ = tr("No fingerprint of this site has %1.").arg(componentLabel(component_));
+  if (autoRange_) {
+    lo_ = hasData_ ? rmin : 0.0;
+    hi_ = hasData_ ? rmax : 1.0;
+    if (!(hi_ > lo_)) hi_ = lo_ + 1.0;  // a flat field still gets a readable legend
+  } else {
+    lo_ = fixedLo_;
+    hi_ = fixedHi_;
+  }
+  const std::vector<std::uint8_t> rgba = lodestone::colorize(raster_, lo_, hi_, reversed_);
+  image_ = QImage(rgba.data(), raster_.width, raster_.height, raster_.width * 4, QImage::Format_RGBA8888).copy();
+  const double w = raster_.width * raster_.metres_per_pixel, h = raster_.height * raster_.metres_per_pixel;
+  siteRect_ = QRectF(raster_.origin_x, raster_.origin_y, w, h);
+  emit changed();
+}
+
+}  // namespace lodestone::models

@@ -1,0 +1,88 @@
+// HeatmapModel: one field component of the current site rendered as an image, either the paper's
+// cell map (Figure 7) or an inverse-distance interpolation, coloured with viridis over an automatic
+// or fixed range. The image is placed in site metres (siteRect()); views only scale and draw it.
+#pragma once
+
+#include <QColor>
+#include <QImage>
+#include <QList>
+#include <QObject>
+#include <QRectF>
+#include <QString>
+
+#include "field/field_components.h"
+#include "field/field_raster.h"
+
+namespace lodestone::models {
+
+class ProjectModel;
+
+class HeatmapModel : public QObject {
+  Q_OBJECT
+  Q_PROPERTY(Mode mode READ mode WRITE setMode NOTIFY changed)
+  Q_PROPERTY(bool autoRange READ autoRange WRITE setAutoRange NOTIFY changed)
+  Q_PROPERTY(bool reversed READ reversed WRITE setReversed NOTIFY changed)
+  Q_PROPERTY(double resolution READ resolution WRITE setResolution NOTIFY changed)
+
+ public:
+  enum class Mode { Cells, Interpolated };
+  Q_ENUM(Mode)
+
+  explicit HeatmapModel(ProjectModel* project, QObject* parent = nullptr);
+
+  lodestone::Component component() const { return component_; }
+  void setComponent(lodestone::Component c);
+  Mode mode() const { return mode_; }
+  void setMode(Mode m);
+  // Auto: the range of the rendered values. Fixed: the same scale for several sites or surveys
+  // (the paper's Figures 8-10 reuse Figure 7's scale).
+  bool autoRange() const { return autoRange_; }
+  void setAutoRange(bool on);
+  void setFixedRange(double lo, double hi);  // ignored unless lo < hi; switches auto off
+  double fixedMin() const { return fixedLo_; }
+  double fixedMax() const { return fixedHi_; }
+  bool reversed() const { return reversed_; }
+  void setReversed(bool on);
+  double resolution() const { return params_.metres_per_pixel; }  // metres per image pixel
+  void setResolution(double metresPerPixel);                      // ignored unless > 0
+
+  // Outputs, valid after changed().
+  const QImage& image() const { return image_; }  // RGBA8888, row 0 at the top (largest y)
+  QRectF siteRect() const { return siteRect_; }   // image extent in site metres, top() = min y
+  double rangeMin() const { return lo_; }         // the values mapped to the ends of the ramp
+  double rangeMax() const { return hi_; }
+  bool hasData() const { return hasData_; }
+  QString errorString() const { return error_; }  // why there is no image, if there is none
+  QString title() const;                          // "F [uT]" for a legend
+  const lodestone::Raster& raster() const { return raster_; }
+  // The value under a site position (NaN outside the raster or where it has no data).
+  double valueAt(const QPointF& site) const;
+
+  // The same mapping as the image: value -> colour, and t in [0, 1] -> colour along the ramp.
+  QColor colorForValue(double v) const;
+  QColor rampColor(double t) const;
+  // True when any fingerprint of the current site has a finite value of c (Z and H need gravity).
+  bool componentAvailable(lodestone::Component c) const;
+
+ signals:
+  void changed();
+
+ private:
+  void rebuild();
+
+  ProjectModel* project_;
+  lodestone::Component component_ = lodestone::Component::F;
+  Mode mode_ = Mode::Cells;
+  bool autoRange_ = true;
+  double fixedLo_ = 30.0, fixedHi_ = 70.0;  // uT, about the Earth's range
+  bool reversed_ = false;
+  lodestone::RasterParams params_;
+  lodestone::Raster raster_;
+  QImage image_;
+  QRectF siteRect_;
+  double lo_ = 0.0, hi_ = 1.0;
+  bool hasData_ = false;
+  QString error_;
+};
+
+}  // namespace lodestone::models

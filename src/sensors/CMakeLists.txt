@@ -1,0 +1,11 @@
+# lodestone_sensors: sample sources (QObjects emitting RawSamples, state and errors). Transports move
+# bytes only; parsing lives in core/protocols. The simulator and the replay source need no hardware.
+add_library(lodestone_sensors STATIC
+  sample_source.cpp
+  simulated_source.cpp
+  replay_source.cpp
+)
+target_include_directories(lodestone_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lodestone_sensors
+  PUBLIC lodestone_core Qt6::Core Qt6::SerialPort Qt6::Bluetooth
+  PRIVATE lodestone_flags)

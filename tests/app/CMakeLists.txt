@@ -1,0 +1,9 @@
+# Offscreen QtTest of the GUI: the main window on the demo project, its scene checked against the
+# core, and screenshots of every page written to ${CMAKE_BINARY_DIR}/screenshots for review.
+add_executable(test_main_window test_main_window.cpp)
+target_link_libraries(test_main_window PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_main_window PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_main_window COMMAND test_main_window)
+set_tests_properties(test_main_window PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)

@@ -1,0 +1,19 @@
+# QtTest suites of the model layer (and, until tests/sensors exists, of the sample sources), run
+# headless. Every QAbstractItemModel is checked with QAbstractItemModelTester.
+
+# lodestone_model_test(NAME SOURCES...): a QtTest program linked to the models, registered with CTest.
+function(lodestone_model_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE lodestone_models Qt6::Test lodestone_flags)
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                       LABELS Widget TIMEOUT 120)
+endfunction()
+
+lodestone_model_test(test_project_model test_project_model.cpp)
+lodestone_model_test(test_fingerprint_table_model test_fingerprint_table_model.cpp)
+lodestone_model_test(test_evaluation_model test_evaluation_model.cpp)
+lodestone_model_test(test_field_statistics_model test_field_statistics_model.cpp)
+lodestone_model_test(test_heatmap_model test_heatmap_model.cpp)
+lodestone_model_test(test_floor_plan_model test_floor_plan_model.cpp)
+lodestone_model_test(test_sample_sources test_sample_sources.cpp)
