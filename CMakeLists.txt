@@ -13,6 +13,7 @@ option(LODESTONE_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(LODESTONE_BUILD_GUI "Build everything that needs Qt (the CLI renders images with Qt Gui)" ON)
 option(LODESTONE_BUILD_APP "Build the sensors, models and the GUI application" ON)
 option(LODESTONE_BUILD_BENCH "Build Google Benchmark programs" ON)
+option(LODESTONE_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only; tests/fuzz/run-fuzzers)" OFF)
 
 include(cmake/Warnings.cmake)
 include(GNUInstallDirs)

@@ -14,4 +14,7 @@ if(LODESTONE_SANITIZE)
   target_compile_options(lodestone_flags INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
   target_link_options(lodestone_flags INTERFACE -fsanitize=address,undefined)
+  # The sanitizers' instrumentation makes GCC 12 report std::optional<Eigen::...> copies as "maybe
+  # uninitialized" (false positives the normal build does not show); ASan itself checks for real ones.
+  target_compile_options(lodestone_flags INTERFACE -Wno-maybe-uninitialized)
 endif()

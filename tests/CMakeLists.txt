@@ -9,6 +9,7 @@ get_filename_component(LODESTONE_DATASETS "${PROJECT_SOURCE_DIR}/../shared/datas
 function(lodestone_gtest name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+  set_target_properties(${name} PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)  # no Qt here
   target_compile_definitions(${name} PRIVATE LODESTONE_DATASETS="${LODESTONE_DATASETS}"
                              LODESTONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Unit)
@@ -21,4 +22,7 @@ if(LODESTONE_BUILD_GUI)
     add_subdirectory(app)
   endif()
   add_subdirectory(cli)
+endif()
+if(LODESTONE_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # libFuzzer targets: tests/fuzz/run-fuzzers
+  add_subdirectory(fuzz)
 endif()

@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
+#include <clocale>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -22,6 +23,9 @@ void ensure_gui_application() {
   static char name[] = "lodestone-cli";
   static char* argv[] = {name, nullptr};
   static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
+  // QGuiApplication adopts the user's locale for the C library too; the CLI's text and CSV output
+  // must keep a decimal point whatever LANG says.
+  std::setlocale(LC_NUMERIC, "C");
 }
 
 void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std::string& path) {

@@ -23,6 +23,7 @@ add_library(lodestone_core STATIC
 include(io/sources.cmake)
 include(ratslam/sources.cmake)
 include(calibration/sources.cmake)
+include(protocols/sources.cmake)
 target_include_directories(lodestone_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE lodestone_flags)
 set_target_properties(lodestone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -3,6 +3,7 @@ add_executable(test_cli test_cli.cpp)
 target_link_libraries(test_cli PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>"
                            LODESTONE_DATASETS="${LODESTONE_DATASETS}")
+set_target_properties(test_cli PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 add_dependencies(test_cli lodestone-cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

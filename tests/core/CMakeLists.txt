@@ -6,6 +6,7 @@ lodestone_gtest(test_core_sim test_demo_site.cpp test_field_raster.cpp)
 add_subdirectory(io)
 add_subdirectory(ratslam)
 add_subdirectory(calibration)
+add_subdirectory(protocols)
 
 # The layer rule: a Qt include inside src/core must fail to compile. The probe is a target that is
 # never built by default; the test builds it and expects the build to fail.
