@@ -7,6 +7,10 @@ add_library(lodestone_gui STATIC
   color_legend.cpp
   evaluation_page.cpp
   error_cdf_chart.cpp
+  localize_page.cpp
+  localize_page_bars.cpp
+  localize_readout.cpp
+  posterior_layer.cpp
 )
 target_include_directories(lodestone_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_gui PUBLIC lodestone_models Qt6::Widgets Qt6::Charts PRIVATE lodestone_flags)

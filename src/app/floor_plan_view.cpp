@@ -9,6 +9,7 @@
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QGraphicsPolygonItem>
+#include <QApplication>
 #include <QMouseEvent>
 #include <QPainter>
 #include <QWheelEvent>
@@ -20,7 +21,6 @@ namespace lodestone::app {
 
 namespace {
 
-enum Layer { PlanLayer = 0, HeatmapLayer = 1, SlashLayer = 2, WallLayer = 3, LabelLayer = 4, HighlightLayer = 5 };
 constexpr double kMinPixelsPerMetre = 4.0;
 constexpr double kMaxPixelsPerMetre = 2000.0;
 
@@ -91,7 +91,7 @@ FloorPlanView::FloorPlanView(models::FloorPlanModel* plan, models::HeatmapModel*
   heatmap_item_ = scene()->addPixmap(QPixmap());
   heatmap_item_->setZValue(HeatmapLayer);
   connect(plan_, &models::FloorPlanModel::changed, this, &FloorPlanView::rebuildPlan);
-  connect(heatmap_, &models::HeatmapModel::changed, this, &FloorPlanView::updateHeatmap);
+  if (heatmap_) connect(heatmap_, &models::HeatmapModel::changed, this, &FloorPlanView::updateHeatmap);
   rebuildPlan();
 }
 
@@ -163,6 +163,11 @@ void FloorPlanView::rebuildPlan() {
 }
 
 void FloorPlanView::updateHeatmap() {
+  if (!heatmap_) {
+    heatmap_item_->setVisible(false);
+    if (points_) points_->setVisible(false);  // the page's own layer draws the cells
+    return;
+  }
   if (points_) points_->setVisible(heatmap_->mode() == models::HeatmapModel::Mode::Interpolated);
   heatmap_item_->setPixmap(QPixmap::fromImage(heatmap_->image()));
   const QRectF r = heatmap_->siteRect();
@@ -218,6 +223,21 @@ void FloorPlanView::wheelEvent(QWheelEvent* event) {
 void FloorPlanView::mouseMoveEvent(QMouseEvent* event) {
   QGraphicsView::mouseMoveEvent(event);
   emit hovered(toSite(mapToScene(event->position().toPoint())));
+}
+
+void FloorPlanView::mousePressEvent(QMouseEvent* event) {
+  press_.reset();
+  if (event->button() == Qt::LeftButton) press_ = event->position().toPoint();
+  QGraphicsView::mousePressEvent(event);
+}
+
+void FloorPlanView::mouseReleaseEvent(QMouseEvent* event) {
+  QGraphicsView::mouseReleaseEvent(event);
+  const QPoint at = event->position().toPoint();
+  if (event->button() == Qt::LeftButton && press_ &&
+      (at - *press_).manhattanLength() < QApplication::startDragDistance())
+    emit clicked(toSite(mapToScene(at)));
+  press_.reset();
 }
 
 void FloorPlanView::mouseDoubleClickEvent(QMouseEvent* event) {

@@ -26,6 +26,12 @@ class FloorPlanView : public QGraphicsView {
   Q_OBJECT
 
  public:
+  // Scene z-values of the view's own layers; pages stack their overlays between or above them.
+  enum Layer { PlanLayer = 0, HeatmapLayer = 1, SlashLayer = 2, WallLayer = 3, LabelLayer = 4, HighlightLayer = 5,
+               OverlayLayer = 10 };
+
+  // heatmap may be nullptr: a page that draws its own cell layer (the Localize page's posterior)
+  // then gets the plan, the walls and the unsurveyed cells, without field colours or fingerprint dots.
   FloorPlanView(models::FloorPlanModel* plan, models::HeatmapModel* heatmap, QWidget* parent = nullptr);
 
   static QPointF toScene(const QPointF& site) { return {site.x(), -site.y()}; }
@@ -42,10 +48,13 @@ class FloorPlanView : public QGraphicsView {
 
  signals:
   void hovered(const QPointF& site);  // site metres under the mouse
+  void clicked(const QPointF& site);  // a left click that did not pan the plan
 
  protected:
   void wheelEvent(QWheelEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
   void mouseDoubleClickEvent(QMouseEvent* event) override;
   void resizeEvent(QResizeEvent* event) override;
   void drawForeground(QPainter* painter, const QRectF& rect) override;
@@ -61,6 +70,7 @@ class FloorPlanView : public QGraphicsView {
   QGraphicsPathItem* points_ = nullptr;  // fingerprint positions, owned by plan_items_
   QGraphicsEllipseItem* highlight_ = nullptr;
   bool auto_fit_ = true;
+  std::optional<QPoint> press_;  // where a left button went down, to tell a click from a pan
 };
 
 }  // namespace lodestone::app

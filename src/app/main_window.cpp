@@ -18,6 +18,7 @@
 
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
+#include "localize_page.h"
 #include "project_model.h"
 
 namespace lodestone::app {
@@ -62,6 +63,8 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   addPage(floorPlan_, tr("Floor plan"));
   evaluation_ = new EvaluationPage(project_, this);
   addPage(evaluation_, tr("Evaluation"));
+  localize_ = new LocalizePage(project_, this);
+  addPage(localize_, tr("Localize"));
   nav_->setCurrentRow(0);
 
   connect(project_, &models::ProjectModel::projectChanged, this, &MainWindow::updateSites);

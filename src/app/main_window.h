@@ -17,6 +17,7 @@ namespace lodestone::app {
 
 class EvaluationPage;
 class FloorPlanPage;
+class LocalizePage;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -29,6 +30,7 @@ class MainWindow : public QMainWindow {
   void showPage(QWidget* page);
   FloorPlanPage* floorPlanPage() const { return floorPlan_; }
   EvaluationPage* evaluationPage() const { return evaluation_; }
+  LocalizePage* localizePage() const { return localize_; }
 
   // Opens a project file; on failure explains why in a message box and keeps the current project.
   bool openFile(const QString& path);
@@ -50,6 +52,7 @@ class MainWindow : public QMainWindow {
   QLabel* status_;
   FloorPlanPage* floorPlan_;
   EvaluationPage* evaluation_;
+  LocalizePage* localize_;
 };
 
 }  // namespace lodestone::app

@@ -8,6 +8,9 @@ add_library(lodestone_models STATIC
   evaluation_model.cpp
   field_statistics_model.cpp
   component_names.cpp
+  component_choice.cpp
+  posterior_image.cpp
+  live_localization_model.cpp
 )
 target_include_directories(lodestone_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_models

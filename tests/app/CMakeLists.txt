@@ -7,3 +7,12 @@ target_compile_definitions(test_main_window PRIVATE
 add_test(NAME test_main_window COMMAND test_main_window)
 set_tests_properties(test_main_window PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Localize page driven by the simulator and a replayed walk (issue 7), with its screenshots.
+add_executable(test_localize_page test_localize_page.cpp)
+target_link_libraries(test_localize_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_localize_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_localize_page COMMAND test_localize_page)
+set_tests_properties(test_localize_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)

@@ -171,9 +171,11 @@ SiteData make_demo_house(const DemoOptions& o) {
   DemoField field(o.seed);
   std::mt19937_64 rng(o.seed * 7919 + 1);
   sd.fingerprints = survey_grid(field, sd.site, o, rng);
-  for (int w = 0; w < o.walk_count; ++w)
+  for (int w = 0; w < o.walk_count; ++w) {
     sd.walks.push_back(make_demo_walk(field, sd.site, o.seed + 100 + static_cast<std::uint64_t>(w), o.walk_rate_hz,
                                       o.noise_ut));
+    sd.walks.back().name = "Demo walk " + std::to_string(w + 1);
+  }
   return sd;
 }
 
