@@ -8,3 +8,6 @@ target_sources(lodestone-cli PRIVATE
   verb_localize.cpp
   verb_heatmap.cpp
 )
+target_sources(lodestone-cli PRIVATE verb_calibrate.cpp)
+target_sources(lodestone-cli PRIVATE verb_ratslam.cpp)
+target_sources(lodestone-cli PRIVATE verb_ratslam_tune.cpp)
