@@ -75,4 +75,29 @@ void write_cdf(JsonWriter& w, const std::vector<double>& sorted, size_t max_poin
   w.end_array();
 }
 
+void write_results(JsonWriter& w, bool single_set, const std::vector<EvaluationResult>& results) {
+  if (single_set) {
+    w.key("components").value(component_set_key(results.front().params.model.components));
+    write_summary(w, results.front().summary);
+    w.key("cdf");
+    write_cdf(w, results.front().sorted_errors());
+    return;
+  }
+  w.key("results").begin_object();
+  for (const auto& r : results) {
+    w.key(component_set_key(r.params.model.components)).begin_object();
+    write_summary(w, r.summary);
+    w.key("cdf");
+    write_cdf(w, r.sorted_errors());
+    w.end_object();
+  }
+  w.end_object();
+}
+
+std::vector<TableColumn> table_columns(const std::vector<EvaluationResult>& results) {
+  std::vector<TableColumn> cols;
+  for (const auto& r : results) cols.push_back({set_title(r.params.model.components), r.summary});
+  return cols;
+}
+
 }  // namespace lodestone::cli

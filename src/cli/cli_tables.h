@@ -24,4 +24,11 @@ void write_summary(JsonWriter& w, const ErrorSummary& s);
 void write_cdf(JsonWriter& w, const std::vector<double>& sorted_errors, size_t max_points = 200);
 std::string set_title(ComponentSet s);  // "F", "H,Z", "X,Y,Z"
 
+// The results of evaluate and localize in their JSON layout: with one component set (--components
+// given) its summary keys and "cdf" at the top level of the open object, else one object per set
+// under "results" ("f", "hz", "xyz"), each with its summary and "cdf".
+void write_results(JsonWriter& w, bool single_set, const std::vector<EvaluationResult>& results);
+// One table column per component set.
+std::vector<TableColumn> table_columns(const std::vector<EvaluationResult>& results);
+
 }  // namespace lodestone::cli

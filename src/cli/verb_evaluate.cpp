@@ -32,28 +32,12 @@ int run(const Args& args) {
     w.key("protocol").value(protocol_key(*protocol));
     w.key("room_known").value(room_known);
     w.key("sigma_ut").value(sigma);
-    if (only) {
-      w.key("components").value(component_set_key(*only));
-      write_summary(w, results.front().summary);
-      w.key("cdf");
-      write_cdf(w, results.front().sorted_errors());
-    } else {
-      w.key("results").begin_object();
-      for (const auto& r : results) {
-        w.key(component_set_key(r.params.model.components)).begin_object();
-        write_summary(w, r.summary);
-        w.key("cdf");
-        write_cdf(w, r.sorted_errors());
-        w.end_object();
-      }
-      w.end_object();
-    }
+    write_results(w, only.has_value(), results);
     w.end_object();
     std::cout << w.str() << "\n";
     return 0;
   }
-  std::vector<TableColumn> cols;
-  for (const auto& r : results) cols.push_back({set_title(r.params.model.components), r.summary});
+  const std::vector<TableColumn> cols = table_columns(results);
   char caption[512];
   std::snprintf(caption, sizeof caption, "%s %s: %zu fingerprints, sigma %.2f uT, protocol %s%s",
                 room_known ? "Table X" : "Table IX", sd.site.name.c_str(), db.size(), sigma,
