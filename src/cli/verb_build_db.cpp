@@ -50,9 +50,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb build_db_verb() {
   VerbSpec s;
   s.name = "build-db";

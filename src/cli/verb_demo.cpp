@@ -69,9 +69,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb demo_verb() {
   VerbSpec s;
   s.name = "demo";

@@ -46,9 +46,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb evaluate_verb() {
   VerbSpec s;
   s.name = "evaluate";

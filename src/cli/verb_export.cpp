@@ -23,9 +23,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb export_verb() {
   VerbSpec s;
   s.name = "export";

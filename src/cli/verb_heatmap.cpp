@@ -39,9 +39,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb heatmap_verb() {
   VerbSpec s;
   s.name = "heatmap";

@@ -72,9 +72,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb import_verb() {
   VerbSpec s;
   s.name = "import";

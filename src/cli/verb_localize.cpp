@@ -81,9 +81,6 @@ int run(const Args& args) {
   return 0;
 }
 
-}  // namespace
-
-namespace {
 Verb localize_verb() {
   VerbSpec s;
   s.name = "localize";
