@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "field/colormap.h"
+#include "survey/unsurveyed_cells.h"
 
 namespace lodestone::cli {
 
@@ -55,26 +56,14 @@ void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std:
   };
   p.drawImage(QRectF(map_origin, QSizeF(map_w, map_h)), field);
 
-  // Slashes over grid cells of the rooms that have no fingerprint, and over obstacles.
-  const double cell = sd.site.grid_cell_m;
+  // Slashes over grid cells of the rooms that have no fingerprint, and over obstacles (Figure 7).
   p.setPen(QPen(QColor(90, 90, 90), 1.2));
-  for (const auto& room : sd.site.rooms) {
-    Bounds b;
-    for (const auto& pt : room.outline) b.extend(pt);
-    for (double y = std::floor(b.min_y / cell) * cell + cell / 2; y < b.max_y; y += cell)
-      for (double x = std::floor(b.min_x / cell) * cell + cell / 2; x < b.max_x; x += cell) {
-        const Point2 c{x, y};
-        if (!contains(room.outline, c)) continue;
-        bool has = false;
-        for (const auto& fp : sd.fingerprints)
-          if (std::abs(fp.position.x - x) < cell / 2 && std::abs(fp.position.y - y) < cell / 2) {
-            has = true;
-            break;
-          }
-        if (!has || sd.site.in_obstacle(c))
-          p.drawLine(to_px({x - cell / 2, y - cell / 2}), to_px({x + cell / 2, y + cell / 2}));
-      }
-  }
+  Bounds area;
+  for (const auto& room : sd.site.rooms)
+    for (const auto& pt : room.outline) area.extend(pt);
+  for (const auto& fp : sd.fingerprints) area.extend(fp.position);
+  for (const GridCell& c : unsurveyed_cells(sd, area))
+    p.drawLine(to_px(c.corner), to_px({c.corner.x + c.size, c.corner.y + c.size}));
   p.setPen(QPen(Qt::black, 2));
   p.setBrush(Qt::NoBrush);
   QFont label_font = p.font();

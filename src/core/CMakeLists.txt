@@ -17,6 +17,7 @@ add_library(lodestone_core STATIC
   survey/site.cpp
   survey/walk.cpp
   survey/project.cpp
+  survey/unsurveyed_cells.cpp
   sim/demo_site.cpp
 )
 # core/io, core/ratslam and core/calibration list their sources in their own files.

@@ -3,11 +3,10 @@
 #include "floor_plan_model.h"
 
 #include <cmath>
-#include <set>
-#include <utility>
 
 #include "project_model.h"
 #include "survey/project.h"
+#include "survey/unsurveyed_cells.h"
 
 namespace lodestone::models {
 
@@ -22,27 +21,13 @@ QPolygonF toPolygon(const lodestone::Polygon& poly) {
 
 // Cells of the site grid that should have been measured but were not (or could not be).
 QList<QRectF> findUnsurveyedCells(const lodestone::SiteData& sd, const QRectF& area) {
-  const lodestone::Site& site = sd.site;
-  const double c = site.grid_cell_m;
   QList<QRectF> out;
-  if (!(c > 0.0) || area.isEmpty()) return out;
-  const double gx = site.grid_origin.x, gy = site.grid_origin.y;
-  auto cellOf = [&](double x, double y) {
-    return std::pair<long, long>{static_cast<long>(std::floor((x - gx) / c)),
-                                 static_cast<long>(std::floor((y - gy) / c))};
-  };
-  std::set<std::pair<long, long>> measured;
-  for (const auto& fp : sd.fingerprints) measured.insert(cellOf(fp.position.x, fp.position.y));
-  const auto [i0, j0] = cellOf(area.left(), area.top());
-  const auto [i1, j1] = cellOf(area.right(), area.bottom());
-  for (long j = j0; j <= j1; ++j)
-    for (long i = i0; i <= i1; ++i) {
-      const lodestone::Point2 centre{gx + (i + 0.5) * c, gy + (j + 0.5) * c};
-      const bool inArea = site.rooms.empty() ? area.contains(centre.x, centre.y) : site.room_at(centre) >= 0;
-      if (!inArea) continue;
-      if (site.in_obstacle(centre) || !measured.count({i, j}))
-        out << QRectF(gx + i * c, gy + j * c, c, c);
-    }
+  if (area.isEmpty()) return out;
+  lodestone::Bounds b;
+  b.extend({area.left(), area.top()});
+  b.extend({area.right(), area.bottom()});
+  for (const auto& cell : lodestone::unsurveyed_cells(sd, b))
+    out << QRectF(cell.corner.x, cell.corner.y, cell.size, cell.size);
   return out;
 }
 

@@ -3,6 +3,7 @@
 
 #include "fingerprint/field_statistics.h"
 #include "sim/demo_site.h"
+#include "survey/unsurveyed_cells.h"
 
 using namespace lodestone;
 
@@ -63,4 +64,17 @@ TEST(DemoSite, WalksHaveGroundTruthAndGravity) {
       EXPECT_GE(house.site.room_at(*p), 0);
     }
   }
+}
+
+TEST(DemoSite, UnsurveyedCellsAreTheCabinetsAndTheGaps) {
+  DemoOptions o;
+  o.samples_per_cell = 2;
+  o.walk_count = 0;
+  SiteData house = make_demo_house(o);
+  Bounds area;
+  for (const auto& fp : house.fingerprints) area.extend(fp.position);
+  // 3 + 2 + 2 cells of built-in cabinets and wardrobes (Figure 7's slashes).
+  EXPECT_EQ(unsurveyed_cells(house, area).size(), 7u);
+  house.fingerprints.erase(house.fingerprints.begin());
+  EXPECT_EQ(unsurveyed_cells(house, area).size(), 8u);
 }
