@@ -20,6 +20,7 @@
 #include "floor_plan_page.h"
 #include "localize_page.h"
 #include "project_model.h"
+#include "source_manager.h"
 
 namespace lodestone::app {
 
@@ -29,7 +30,8 @@ QString fileFilter() {
 }
 }  // namespace
 
-MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWindow(parent), project_(project) {
+MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWindow(parent), project_(project),
+      sources_(new models::SourceManager(this)) {
   setObjectName(QStringLiteral("mainWindow"));
   nav_ = new QListWidget(this);
   nav_->setObjectName(QStringLiteral("pageList"));

@@ -11,6 +11,7 @@ class QStackedWidget;
 
 namespace lodestone::models {
 class ProjectModel;
+class SourceManager;
 }
 
 namespace lodestone::app {
@@ -31,6 +32,8 @@ class MainWindow : public QMainWindow {
   FloorPlanPage* floorPlanPage() const { return floorPlan_; }
   EvaluationPage* evaluationPage() const { return evaluation_; }
   LocalizePage* localizePage() const { return localize_; }
+  // The active sensor every page shares (connected on the Sensor page).
+  models::SourceManager* sources() const { return sources_; }
 
   // Opens a project file; on failure explains why in a message box and keeps the current project.
   bool openFile(const QString& path);
@@ -46,6 +49,7 @@ class MainWindow : public QMainWindow {
   void buildMenus();
 
   models::ProjectModel* project_;
+  models::SourceManager* sources_;
   QListWidget* nav_;
   QStackedWidget* pages_;
   QComboBox* site_;

@@ -11,6 +11,7 @@ add_library(lodestone_models STATIC
   component_choice.cpp
   posterior_image.cpp
   live_localization_model.cpp
+  source_manager.cpp
 )
 target_include_directories(lodestone_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_models
