@@ -1,6 +1,7 @@
 // The lodestone GUI: opens the project named on the command line, or the built-in demo site.
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QIcon>
 
 #include "main_window.h"
 #include "project_model.h"
@@ -10,6 +11,9 @@ int main(int argc, char** argv) {
   QApplication::setOrganizationName(QStringLiteral("Lodestone"));
   QApplication::setApplicationName(QStringLiteral("Lodestone"));
   QApplication::setApplicationVersion(QStringLiteral(LODESTONE_VERSION));
+  // Ties the windows to the installed desktop file and its icon (Wayland uses it for the app id).
+  QGuiApplication::setDesktopFileName(QStringLiteral("io.github.lodestone_survey.Lodestone"));
+  QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.github.lodestone_survey.Lodestone")));
 
   QCommandLineParser cli;
   cli.setApplicationDescription(QApplication::translate("main", "Geomagnetic indoor surveying and localization"));
