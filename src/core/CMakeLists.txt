@@ -6,6 +6,7 @@ add_library(lodestone_core STATIC
   field/raw_sample.cpp
   field/field_raster.cpp
   field/colormap.cpp
+  field/difference_map.cpp
   fingerprint/fingerprint.cpp
   fingerprint/fingerprint_db.cpp
   fingerprint/measurement_model.cpp
@@ -18,6 +19,8 @@ add_library(lodestone_core STATIC
   survey/walk.cpp
   survey/project.cpp
   survey/unsurveyed_cells.cpp
+  survey/plan_scale.cpp
+  survey/site_summary.cpp
   sim/demo_site.cpp
 )
 # core/io, core/ratslam and core/calibration list their sources in their own files.

@@ -72,7 +72,8 @@ Raster cell_raster(const std::vector<Fingerprint>& fps, const Site& site, Compon
     for (int row = r0; row <= r1; ++row)
       for (int col = c0; col <= c1; ++col) {
         const Point2 p = r.centre(col, row);
-        if (std::abs(p.x - fp.position.x) <= half && std::abs(p.y - fp.position.y) <= half)
+        // Obstacle cells are excluded (slashed), even if a fingerprint was taken there before.
+        if (std::abs(p.x - fp.position.x) <= half && std::abs(p.y - fp.position.y) <= half && !site.in_obstacle(p))
           r.values[static_cast<size_t>(row) * r.width + col] = static_cast<float>(v);
       }
   }

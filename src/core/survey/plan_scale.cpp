@@ -1,0 +1,74 @@
+// Two-point scale, reference checks and site re-framing in plain geometry (no Qt).
+#include "survey/plan_scale.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace lodestone {
+
+namespace {
+double pixel_length(const ScaleReference& ref) { return std::hypot(ref.b.u - ref.a.u, ref.b.v - ref.a.v); }
+}  // namespace
+
+double metres_per_pixel_from(const ScaleReference& ref) {
+  if (!std::isfinite(ref.distance_m) || !(ref.distance_m > 0.0))
+    throw std::invalid_argument("the reference distance must be a positive number of metres");
+  const double px = pixel_length(ref);
+  if (!std::isfinite(px) || px < 1.0)
+    throw std::invalid_argument("the two reference points must be at least one pixel apart");
+  return ref.distance_m / px;
+}
+
+ScaleCheck check_scale_reference(const ScaleReference& ref, int plan_width_px) {
+  ScaleCheck c;
+  c.metres_per_pixel = metres_per_pixel_from(ref);
+  c.length_px = pixel_length(ref);
+  c.plan_fraction = plan_width_px > 0 ? c.length_px / plan_width_px : 0.0;
+  c.shorter_than_5m = ref.distance_m < kMinReferenceMetres;
+  c.shorter_than_10pct = plan_width_px > 0 && c.plan_fraction < kMinReferencePlanFraction;
+  c.click_error_fraction = 2.0 / c.length_px;
+  return c;
+}
+
+Point2 reframe_point(const FloorPlan& from, const FloorPlan& to, const Point2& p) {
+  if (!from.scaled() || !to.scaled()) return p;
+  double u = 0, v = 0;
+  from.to_pixel(p, u, v);
+  return to.to_site(u, v);
+}
+
+void reframe_site(SiteData& sd, const FloorPlan& new_frame) {
+  FloorPlan& plan = sd.site.plan;
+  const FloorPlan old = plan;
+  auto move = [&](Point2& p) { p = reframe_point(old, new_frame, p); };
+  for (auto& fp : sd.fingerprints) move(fp.position);
+  for (auto& room : sd.site.rooms)
+    for (auto& p : room.outline) move(p);
+  for (auto& obstacle : sd.site.obstacles)
+    for (auto& p : obstacle) move(p);
+  for (auto& walk : sd.walks) {
+    for (auto& w : walk.waypoints) move(w.position);
+    for (auto& p : walk.poses) move(p);
+  }
+  move(sd.site.grid_origin);
+  plan.metres_per_pixel = new_frame.metres_per_pixel;
+  plan.origin_u_px = new_frame.origin_u_px;
+  plan.origin_v_px = new_frame.origin_v_px;
+}
+
+FloorPlan with_scale(const FloorPlan& plan, double metres_per_pixel) {
+  if (!std::isfinite(metres_per_pixel) || !(metres_per_pixel > 0.0))
+    throw std::invalid_argument("metres per pixel must be positive");
+  FloorPlan out = plan;
+  out.metres_per_pixel = metres_per_pixel;
+  return out;
+}
+
+FloorPlan with_origin(const FloorPlan& plan, const PlanPixel& origin) {
+  FloorPlan out = plan;
+  out.origin_u_px = origin.u;
+  out.origin_v_px = origin.v;
+  return out;
+}
+
+}  // namespace lodestone
