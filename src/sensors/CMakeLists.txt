@@ -4,6 +4,11 @@ add_library(lodestone_sensors STATIC
   sample_source.cpp
   simulated_source.cpp
   replay_source.cpp
+  source_statistics.cpp
+  parsed_stream_source.cpp
+  serial_source.cpp
+  source_uri.cpp
+  raw_log_recorder.cpp
 )
 target_include_directories(lodestone_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_sensors

@@ -1,6 +1,9 @@
 // Plays a recorded lodestone::Walk back as a live sensor: samples are emitted at their recorded
-// times, scaled by a speed factor (1 = real time, 0 = as fast as the event loop allows).
+// times, scaled by a speed factor (1 = real time, 0 = as fast as the event loop allows), or one by
+// one with step(). Loads Lodestone raw logs and the walk CSV formats the importers read.
 #pragma once
+
+#include <memory>
 
 #include <QElapsedTimer>
 #include <QTimer>
@@ -15,6 +18,11 @@ class ReplaySource : public SampleSource {
 
  public:
   explicit ReplaySource(lodestone::Walk walk, QObject* parent = nullptr);
+  // A raw log (see core/io/raw_log.h; its recorded source becomes walk().sensor_id) or a walk CSV
+  // (standard or Kok-Solin headers). nullptr with *error set when neither reads. Lines a raw log
+  // had to skip are summarised in loadNotes().
+  static std::unique_ptr<ReplaySource> fromFile(const QString& path, QString* error = nullptr);
+  QString loadNotes() const { return notes_; }
 
   QString id() const override;
   // Starts from the first sample. An empty walk enters the Error state.
@@ -28,6 +36,13 @@ class ReplaySource : public SampleSource {
   const lodestone::Walk& walk() const { return walk_; }
   size_t emitted() const { return next_; }  // samples emitted since start()
 
+  // Stepwise mode: start() emits nothing and each step() emits the next sample (for stepping
+  // through a recording while watching the pages). Switching mode takes effect at the next start().
+  void setStepping(bool stepping) { stepping_ = stepping; }
+  bool stepping() const { return stepping_; }
+  // Emits the next sample; false (and finished()) when none is left or the source is not started.
+  bool step();
+
  signals:
   void finished();
 
@@ -39,6 +54,8 @@ class ReplaySource : public SampleSource {
   QElapsedTimer clock_;
   double speed_ = 1.0;
   size_t next_ = 0;
+  bool stepping_ = false;
+  QString notes_;
 };
 
 }  // namespace lodestone::sensors

@@ -85,6 +85,7 @@ void SimulatedSource::tick() {
   sample.t = t_;
   sample.mag = Vec3(world.dot(right), world.dot(forward), world.z());
   for (int k = 0; k < 3; ++k) sample.mag[k] += params_.noise_ut * unit_(rng_);
+  sample.mag += params_.hard_iron_ut;
   // At rest the accelerometer reads the reaction to gravity: +g along the sensor's up axis.
   Vec3 accel(0.0, 0.0, params_.gravity);
   for (int k = 0; k < 3; ++k) accel[k] += params_.accel_noise * unit_(rng_);

@@ -20,6 +20,9 @@ struct SimulationParams {
   double noise_ut = 0.5;          // paper, Table III: sensor std about 0.5 uT
   double accel_noise = 0.05;      // m/s^2, a consumer MEMS accelerometer at rest
   double gravity = 9.81;          // m/s^2
+  // A hard-iron offset (uT, sensor frame) added to every reading, so calibration can be tried
+  // without hardware; zero is an ideal sensor.
+  lodestone::Vec3 hard_iron_ut = lodestone::Vec3::Zero();
 };
 
 class SimulatedSource : public SampleSource {

@@ -12,6 +12,7 @@ target_sources(lodestone_core PRIVATE
   io/project_file.cpp
   io/fingerprint_csv.cpp
   io/walk_csv.cpp
+  io/raw_log.cpp
   io/png_info.cpp
   io/ilc_import.cpp
   io/db_export.cpp
