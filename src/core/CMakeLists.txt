@@ -14,6 +14,8 @@ add_library(lodestone_core STATIC
   fingerprint/evaluation.cpp
   fingerprint/db_builder.cpp
   fingerprint/field_statistics.cpp
+  fingerprint/route_table.cpp
+  fingerprint/route_profile.cpp
   survey/geometry.cpp
   survey/site.cpp
   survey/walk.cpp
@@ -28,6 +30,7 @@ include(io/sources.cmake)
 include(ratslam/sources.cmake)
 include(calibration/sources.cmake)
 include(protocols/sources.cmake)
+include(report/sources.cmake)
 include(diagnostics/sources.cmake)
 target_include_directories(lodestone_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE lodestone_flags)
