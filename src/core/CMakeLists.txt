@@ -21,6 +21,9 @@ add_library(lodestone_core STATIC
   survey/walk.cpp
   survey/project.cpp
   survey/unsurveyed_cells.cpp
+  survey/survey_grid.cpp
+  survey/capture_statistics.cpp
+  survey/walk_recorder.cpp
   survey/plan_scale.cpp
   survey/site_summary.cpp
   sim/demo_site.cpp

@@ -9,6 +9,7 @@ add_subdirectory(io)
 add_subdirectory(ratslam)
 add_subdirectory(calibration)
 add_subdirectory(protocols)
+add_subdirectory(survey)
 add_subdirectory(diagnostics)
 
 # The layer rule: a Qt include inside src/core must fail to compile. The probe is a target that is

@@ -4,8 +4,10 @@
 
 #include <set>
 #include <system_error>
+#include <utility>
 
 #include "io/file_access.h"
+#include "io/project_lock.h"
 #include "io/project_rows.h"
 #include "io/project_schema.h"
 #include "io/sqlite_db.h"
@@ -16,17 +18,27 @@ namespace fs = std::filesystem;
 
 struct ProjectFile::Impl {
   fs::path path;
+  ProjectLock lock;  // declared before db: the connection closes (and checkpoints) before unlocking
   SqliteDb db;
-  Impl(fs::path p, SqliteDb d) : path(std::move(p)), db(std::move(d)) {}
+  Impl(fs::path p, ProjectLock l, SqliteDb d) : path(std::move(p)), lock(std::move(l)), db(std::move(d)) {}
+  // Back to a rollback journal on close: this checkpoints the WAL into the file and removes it, and
+  // leaves a plain single-file database that read-only media and other tools open without side
+  // files. After a crash the file is still in WAL mode and the next open replays the log.
+  // Never waits: with another connection of this process still open the switch is skipped.
+  ~Impl() { db.exec_quietly("PRAGMA busy_timeout = 0; PRAGMA journal_mode = DELETE"); }
+  Impl(const Impl&) = delete;
+  Impl& operator=(const Impl&) = delete;
 };
 
 namespace {
 
-void configure_connection(SqliteDb& db) {
-  // Foreign keys are per connection in SQLite: without this, deleting a site would orphan rows.
-  // DELETE journal: one self-contained file (WAL would add -wal/-shm files beside the project).
-  db.exec("PRAGMA foreign_keys = ON; PRAGMA journal_mode = DELETE; PRAGMA synchronous = FULL;");
-}
+// Foreign keys are per connection in SQLite: without this, deleting a site would orphan rows.
+void enable_foreign_keys(SqliteDb& db) { db.exec("PRAGMA foreign_keys = ON;"); }
+
+// WAL while open: a committed cell is one append to "<project>-wal" (no rewrite of the database
+// per cell) and survives a crash of the process; the next open replays it. Only called after the
+// format checks, because switching the journal mode writes the file header.
+void enable_wal(SqliteDb& db) { db.exec("PRAGMA journal_mode = WAL; PRAGMA synchronous = FULL;"); }
 
 void remove_with_journals(const fs::path& path) {
   std::error_code ec;
@@ -70,12 +82,14 @@ ProjectFile ProjectFile::create(const fs::path& path, CreateMode mode) {
     if (fs::is_directory(path, ec))
       throw IoError(IoError::Kind::Write, display_path(path) + ": is a folder");
   }
+  ProjectLock lock = ProjectLock::acquire(path);
   if (mode == CreateMode::Overwrite) remove_with_journals(path);
   try {
     SqliteDb db(path, SqliteDb::Mode::Create);
-    configure_connection(db);
+    enable_foreign_keys(db);
     create_project_schema(db);
-    return ProjectFile(std::make_unique<Impl>(path, std::move(db)));
+    enable_wal(db);
+    return ProjectFile(std::make_unique<Impl>(path, std::move(lock), std::move(db)));
   } catch (...) {
     remove_with_journals(path);  // do not leave a half-initialised file behind
     throw;
@@ -84,10 +98,12 @@ ProjectFile ProjectFile::create(const fs::path& path, CreateMode mode) {
 
 ProjectFile ProjectFile::open(const fs::path& path) {
   check_project_file_header(path);
+  ProjectLock lock = ProjectLock::acquire(path);
   SqliteDb db(path, SqliteDb::Mode::OpenExisting);
-  configure_connection(db);
-  check_project_meta(db);
-  return ProjectFile(std::make_unique<Impl>(path, std::move(db)));
+  enable_foreign_keys(db);
+  check_project_meta(db);  // a newer, foreign or damaged file is refused before anything is written
+  enable_wal(db);
+  return ProjectFile(std::make_unique<Impl>(path, std::move(lock), std::move(db)));
 }
 
 Project ProjectFile::load() const {
@@ -254,6 +270,8 @@ Project load_project(const fs::path& path) { return ProjectFile::open(path).load
 
 void save_project(const Project& project, const fs::path& path) {
   require_parent_folder(path);
+  // Replacing a project another window has open would send its later cells to a deleted file.
+  const ProjectLock target = ProjectLock::acquire(path, ProjectLock::Scope::Exclusive);
   const fs::path temp = temp_path_beside(path);
   try {
     {

@@ -7,13 +7,20 @@
 #include <memory>
 #include <string>
 
+#include "io/io_error.h"
+#include "io/project_lock.h"
 #include "survey/project.h"
 
 namespace lodestone {
 
 // An open project file. Every write method runs in one transaction: after an exception the file
-// is exactly as before the call. Rollback journal (not WAL), so the project stays one single file
-// that can be copied or mailed. Move-only; the file closes when the object is destroyed.
+// is exactly as before the call, and after a crash (even SIGKILL) every committed call is there.
+// While open the file is in WAL mode (a commit appends to "<file>-wal", no rewrite of the project)
+// and held by "<file>-lock" (io/project_lock.h: released by the kernel when the process dies, so a
+// crash leaves no stale lock): an open from another process throws ProjectInUseError. Closing
+// checkpoints and removes the WAL and returns the file to a rollback journal, so a closed project
+// is one single file that can be copied or mailed. Opening never writes to a file it refuses
+// (newer schema, foreign or damaged). Move-only; the file closes when the object is destroyed.
 //
 // Ids: Fingerprint::id, Walk::id and CalibrationRecord::id are the file's row ids. The add_*
 // methods set them; save() keeps every non-zero id that is unique in its table and assigns new
@@ -25,7 +32,8 @@ class ProjectFile {
   // A new, empty project. FailIfExists: IoError Write if `path` exists.
   static ProjectFile create(const std::filesystem::path& path, CreateMode mode = CreateMode::FailIfExists);
   // An existing project. IoError NotFound (missing), NotLodestone (not SQLite, or SQLite without
-  // the Lodestone meta table), NewerVersion (schema > 1), Corrupt (empty, cut off, damaged).
+  // the Lodestone meta table), NewerVersion (schema > 1), Corrupt (empty, cut off, damaged),
+  // ProjectInUseError (open in another process; handles within one process share the lock).
   static ProjectFile open(const std::filesystem::path& path);
 
   ProjectFile(ProjectFile&&) noexcept;
@@ -74,6 +82,7 @@ class ProjectFile {
 Project load_project(const std::filesystem::path& path);
 // Writes `project` into a new temp file in the same folder, then renames it over `path`: a crash
 // or a full disk never leaves a half-written project (the old file stays intact until the rename).
+// ProjectInUseError when `path` is open elsewhere (replacing it would lose that window's cells).
 void save_project(const Project& project, const std::filesystem::path& path);
 
 }  // namespace lodestone

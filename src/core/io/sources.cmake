@@ -10,6 +10,7 @@ target_sources(lodestone_core PRIVATE
   io/project_schema.cpp
   io/project_rows.cpp
   io/project_file.cpp
+  io/project_lock.cpp
   io/fingerprint_csv.cpp
   io/walk_csv.cpp
   io/raw_log.cpp
