@@ -9,6 +9,10 @@ add_library(lodestone_sensors STATIC
   serial_source.cpp
   source_uri.cpp
   raw_log_recorder.cpp
+  bluetooth_scanner.cpp
+  bluetooth_classic_source.cpp
+  ble_source.cpp
+  bluetooth_uri.cpp
 )
 target_include_directories(lodestone_sensors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_sensors

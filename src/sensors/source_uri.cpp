@@ -9,6 +9,7 @@
 #include <QStringList>
 #include <QUrl>
 
+#include "bluetooth_uri.h"
 #include "protocols/mag_scale.h"
 #include "replay_source.h"
 #include "serial_source.h"
@@ -238,11 +239,9 @@ std::unique_ptr<SampleSource> makeSource(const SourceUri& uri, QString* error) {
       break;
     }
     case SourceUri::Kind::Simulator: source = std::make_unique<SimulatedSource>(uri.sim); break;
-    // ---- Bluetooth: the Bluetooth sources are built here once they exist. ----
+    // ---- Bluetooth: options and sources in bluetooth_uri.cpp. ----
     case SourceUri::Kind::BluetoothClassic:
-    case SourceUri::Kind::BluetoothLe:
-      message = tr("Bluetooth support not built into this program (source %1).").arg(uri.text);
-      break;
+    case SourceUri::Kind::BluetoothLe: source = makeBluetoothSource(uri, &message); break;
     // ---- end of the Bluetooth branch ----
   }
   if (!source && error) *error = message;

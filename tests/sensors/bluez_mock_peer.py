@@ -1,0 +1,399 @@
+#!/usr/bin/python3
+"""The far side of the Bluetooth tests: drives a python-dbusmock `bluez5` mock on a private bus.
+
+The C++ test starts dbus-daemon and `python3 -m dbusmock --system --template bluez5`, then this
+script, and talks to it over stdin/stdout, one line per command:
+
+  adapter NAME                     AddAdapter (e.g. hci0)
+  power on|off                     the adapter's Powered property
+  device ADDR NAME [UUID ...]      AddDevice, with the service UUIDs it advertises
+  service ADDR SVC CHAR:FLAGS ...  a GATT service with characteristics (flags: read,write,notify);
+                                   notify characteristics get a CCCD (0x2902) descriptor
+  notify ADDR CHAR HEX             push a characteristic Value (a notification)
+  drop ADDR                        the device goes away: Connected/ServicesResolved false
+  shimmer ADDR                     answer RFCOMM (SPP) connections to ADDR as a Shimmer3 would
+  spp-mute ADDR                    accept RFCOMM connections to ADDR but never answer
+  shimmer-drop ADDR                close the current RFCOMM connection mid-stream
+  quit
+
+Each command answers "ok ..." or "error ...". Asynchronous "event ..." lines report what Qt did
+(connect, start-notify, cccd-write, rfcomm-connected, shimmer-rx HEX, streaming, stopped).
+
+What BlueZ itself would do and the template does not: after Device1.Connect the mock must set
+Connected and ServicesResolved (Qt waits for ServicesResolved), and for SPP the test plays
+bluetoothd's part of ProfileManager1: when Qt calls Device1.ConnectProfile, a UNIX socketpair is
+made and one end handed to Qt's registered profile object through Profile1.NewConnection.
+"""
+
+import os
+import socket
+import struct
+import sys
+
+import dbus
+import dbus.mainloop.glib
+from gi.repository import GLib
+
+MOCK = 'org.freedesktop.DBus.Mock'
+BLUEZ = 'org.bluez'
+CCCD = '00002902-0000-1000-8000-00805f9b34fb'
+
+# The emulated Shimmer3 (BtStream): LSM303DLHC magnetometer channels listed X, Z, Y as the firmware
+# does, the data big-endian; an analog accelerometer (3 x u16 LE) until the host sets the sensors.
+CH_ACCEL = [0x00, 0x01, 0x02]
+CH_MAG = [0x07, 0x09, 0x08]
+# Raw counts sent in every packet, and the stored calibration (offset, sensitivity) the 0x2D
+# read-out reports: (raw - offset) / sensitivity * 100 = (50, -20, 40) uT.
+MAG_RAW = {0x07: 560, 0x08: -240, 0x09: 422}
+MAG_OFFSET = (10, -20, 30)
+MAG_SENS = (1100, 1100, 980)
+
+
+def out(line):
+    sys.stdout.write(line + '\n')
+    sys.stdout.flush()
+
+
+def device_path(adapter, addr):
+    return f'/org/bluez/{adapter}/dev_' + addr.upper().replace(':', '_')
+
+
+def calibration_block(offset, sens, align):
+    return struct.pack('>3h3h', *offset, *sens) + bytes((a & 0xFF) for a in align)
+
+
+class ShimmerLink:
+    """One RFCOMM connection: answers BtStream commands and streams data packets."""
+
+    def __init__(self, sock, mute=False):
+        self.mute = mute
+        self.sock = sock
+        self.sock.setblocking(False)
+        self.rx = b''
+        self.channels = CH_ACCEL + CH_MAG
+        self.divisor = 640
+        self.ticks = 0
+        self.timer = None
+        self.sent = 0
+        self.watch = GLib.io_add_watch(sock.fileno(), GLib.IO_IN | GLib.IO_HUP | GLib.IO_ERR, self.on_io)
+
+    def send(self, data):
+        try:
+            self.sock.sendall(data)
+        except OSError:
+            pass
+
+    def on_io(self, _fd, cond):
+        try:
+            data = self.sock.recv(4096)
+        except BlockingIOError:
+            return True
+        except OSError:
+            data = b''
+        if not data:
+            out('event rfcomm-closed')
+            self.close()
+            return False
+        out('event shimmer-rx ' + data.hex())
+        if not self.mute:
+            self.rx += data
+            self.process()
+        return True
+
+    def process(self):
+        while self.rx:
+            cmd = self.rx[0]
+            need = {0x08: 4, 0x05: 3}.get(cmd, 1)
+            if len(self.rx) < need:
+                return
+            args, self.rx = self.rx[1:need], self.rx[need:]
+            if cmd == 0x01:  # inquiry
+                nchan = len(self.channels)
+                self.send(b'\xff' + bytes([0x02]) + struct.pack('<H', self.divisor) + bytes([0, 0, 0x20, 0])
+                          + bytes([nchan, 1]) + bytes(self.channels))
+            elif cmd == 0x08:  # set sensors
+                mask = args[0] | args[1] << 8 | args[2] << 16
+                self.channels = (CH_ACCEL if mask & 0x80 else []) + (CH_MAG if mask & 0x20 else [])
+                self.send(b'\xff')
+            elif cmd == 0x05:  # set sampling rate
+                self.divisor = struct.unpack('<H', args)[0]
+                self.send(b'\xff')
+            elif cmd == 0x2C:  # all calibration
+                identity = [100, 0, 0, 0, 100, 0, 0, 0, 100]
+                blank = b'\xff' * 21
+                cal = blank + blank + calibration_block(MAG_OFFSET, MAG_SENS, identity) + blank
+                self.send(b'\xff\x2d' + cal)
+            elif cmd == 0x07:  # start streaming
+                self.send(b'\xff')
+                if self.timer is None:
+                    self.timer = GLib.timeout_add(10, self.tick)
+                out('event streaming')
+            elif cmd == 0x20:  # stop streaming
+                if self.timer is not None:
+                    GLib.source_remove(self.timer)
+                    self.timer = None
+                self.send(b'\xff')
+                out(f'event stopped {self.sent}')
+            else:
+                out(f'event shimmer-unknown {cmd:02x}')
+
+    def tick(self):
+        self.ticks = (self.ticks + self.divisor) & 0xFFFF
+        packet = b'\x00' + struct.pack('<H', self.ticks)
+        for ch in self.channels:
+            if ch in MAG_RAW:
+                packet += struct.pack('>h', MAG_RAW[ch])
+            else:
+                packet += struct.pack('<H', 2048)
+        self.send(packet)
+        self.sent += 1
+        return True
+
+    def close(self):
+        if self.timer is not None:
+            GLib.source_remove(self.timer)
+            self.timer = None
+        if self.watch is not None:
+            GLib.source_remove(self.watch)
+            self.watch = None
+        try:
+            self.sock.close()
+        except OSError:
+            pass
+
+
+class Peer:
+    def __init__(self, client_pid):
+        self.bus = dbus.SystemBus()
+        self.client_pid = client_pid
+        self.adapter = 'hci0'
+        self.chars = {}        # (addr, uuid) -> characteristic path
+        self.profiles = {}     # uuid -> profile object path Qt registered
+        self.shimmer = set()   # addresses answering SPP
+        self.mute = set()      # addresses that accept SPP connections but never answer
+        self.links = {}        # addr -> ShimmerLink
+        self.gatt_devices = set()
+        self.handle = 0x10
+        self.pending = b''
+        self.bus.add_signal_receiver(self.on_method_called, signal_name='MethodCalled',
+                                     dbus_interface=MOCK, path_keyword='path')
+
+    def mock(self, path):
+        return dbus.Interface(self.bus.get_object(BLUEZ, path, introspect=False), MOCK)
+
+    def bluez_mock(self):
+        return dbus.Interface(self.bus.get_object(BLUEZ, '/', introspect=False), 'org.bluez.Mock')
+
+    def add_object(self, path, iface, props, methods):
+        self.mock('/').AddObject(path, iface, dbus.Dictionary(props, signature='sv'),
+                                 dbus.Array(methods, signature='(ssss)'))
+
+    def update(self, path, iface, props):
+        self.mock(path).UpdateProperties(iface, props)
+
+    # --- Qt's calls to the mock, seen through dbusmock's MethodCalled signal ---
+    def on_method_called(self, name, args, path=None):
+        if name == 'RegisterProfile':
+            self.profiles[str(args[1]).lower()] = str(args[0])
+        elif name == 'Connect' and path:
+            addr = self.addr_of(path)
+            out(f'event connect {addr}')
+            if addr in self.gatt_devices:
+                GLib.idle_add(self.resolve, path)
+        elif name == 'Disconnect' and path:
+            out(f'event disconnect {self.addr_of(path)}')
+            GLib.idle_add(self.unresolve, path)
+        elif name == 'StartNotify':
+            self.update(path, 'org.bluez.GattCharacteristic1', {'Notifying': True})
+            out(f'event start-notify {self.uuid_of(path)}')
+        elif name == 'WriteValue' and path and '/desc' in path:
+            out('event cccd-write ' + bytes(args[0]).hex())
+        elif name == 'ConnectProfile' and path:
+            addr = self.addr_of(path)
+            if addr in self.shimmer or addr in self.mute:
+                GLib.idle_add(self.new_connection, addr, path, str(args[0]).lower())
+
+    def addr_of(self, path):
+        return path.split('/dev_')[-1].split('/')[0].replace('_', ':')
+
+    def uuid_of(self, path):
+        for (_, uuid), p in self.chars.items():
+            if p == path:
+                return uuid
+        return '?'
+
+    def resolve(self, path):
+        self.update(path, 'org.bluez.Device1', {'Connected': True, 'ServicesResolved': True})
+        return False
+
+    def unresolve(self, path):
+        self.update(path, 'org.bluez.Device1', {'Connected': False, 'ServicesResolved': False})
+        return False
+
+    def client_name(self):
+        daemon = dbus.Interface(self.bus.get_object('org.freedesktop.DBus', '/org/freedesktop/DBus'),
+                                'org.freedesktop.DBus')
+        own = self.bus.get_unique_name()
+        for name in daemon.ListNames():
+            if not name.startswith(':') or name == own:
+                continue
+            try:
+                if int(daemon.GetConnectionUnixProcessID(name)) == self.client_pid:
+                    return name
+            except dbus.DBusException:
+                continue
+        return None
+
+    def new_connection(self, addr, dev_path, uuid):
+        profile = self.profiles.get(uuid)
+        client = self.client_name()
+        if not profile or not client:
+            out(f'event rfcomm-failed no profile or client for {uuid}')
+            return False
+        ours, theirs = socket.socketpair(socket.AF_UNIX, socket.SOCK_STREAM)
+        fd = dbus.types.UnixFd(theirs.fileno())
+        theirs.close()
+        old = self.links.pop(addr, None)
+        if old:
+            old.close()
+        self.links[addr] = ShimmerLink(ours, mute=addr in self.mute)
+        obj = self.bus.get_object(client, profile, introspect=False)
+        dbus.Interface(obj, 'org.bluez.Profile1').NewConnection(
+            dbus.ObjectPath(dev_path), fd, dbus.Dictionary({}, signature='sv'),
+            reply_handler=lambda: out(f'event rfcomm-connected {addr}'),
+            error_handler=lambda e: out(f'event rfcomm-failed {e}'))
+        return False
+
+    # --- commands from the test ---
+    def cmd_adapter(self, name):
+        self.adapter = name
+        return self.bluez_mock().AddAdapter(name, 'lodestone-test')
+
+    def cmd_power(self, state):
+        self.update(f'/org/bluez/{self.adapter}', 'org.bluez.Adapter1', {'Powered': state == 'on'})
+        return state
+
+    def cmd_device(self, addr, name, *uuids):
+        path = self.bluez_mock().AddDevice(self.adapter, addr, name)
+        if uuids:
+            self.update(path, 'org.bluez.Device1',
+                        {'UUIDs': dbus.Array([u.lower() for u in uuids], signature='s')})
+        return path
+
+    def cmd_service(self, addr, svc_uuid, *chars):
+        dev = device_path(self.adapter, addr)
+        svc = f'{dev}/service{self.handle:04x}'
+        self.handle += 1
+        self.add_object(svc, 'org.bluez.GattService1', {
+            'UUID': dbus.String(svc_uuid.lower()), 'Primary': dbus.Boolean(True),
+            'Device': dbus.ObjectPath(dev), 'Includes': dbus.Array([], signature='o')}, [])
+        for spec in chars:
+            uuid, flags = spec.split(':')
+            flags = flags.split(',')
+            ch = f'{svc}/char{self.handle:04x}'
+            self.handle += 1
+            self.add_object(ch, 'org.bluez.GattCharacteristic1', {
+                'UUID': dbus.String(uuid.lower()), 'Service': dbus.ObjectPath(svc),
+                'Value': dbus.Array([], signature='y'), 'Notifying': dbus.Boolean(False),
+                'Flags': dbus.Array(flags, signature='s')}, [
+                    ('ReadValue', 'a{sv}', 'ay', 'ret = dbus.Array([], signature="y")'),
+                    ('WriteValue', 'aya{sv}', '', ''),
+                    ('StartNotify', '', '', ''),
+                    ('StopNotify', '', '', '')])
+            self.chars[(addr.upper(), uuid.lower())] = ch
+            if 'notify' in flags:
+                desc = f'{ch}/desc{self.handle:04x}'
+                self.handle += 1
+                self.add_object(desc, 'org.bluez.GattDescriptor1', {
+                    'UUID': dbus.String(CCCD), 'Characteristic': dbus.ObjectPath(ch),
+                    'Value': dbus.Array([0, 0], signature='y'),
+                    'Flags': dbus.Array(['read', 'write'], signature='s')}, [
+                        ('ReadValue', 'a{sv}', 'ay', 'ret = dbus.Array([0, 0], signature="y")'),
+                        ('WriteValue', 'aya{sv}', '', '')])
+        self.gatt_devices.add(addr.upper())
+        return svc
+
+    def cmd_notify(self, addr, uuid, hexdata):
+        path = self.chars[(addr.upper(), uuid.lower())]
+        self.update(path, 'org.bluez.GattCharacteristic1',
+                    {'Value': dbus.Array(bytes.fromhex(hexdata), signature='y')})
+        return str(len(hexdata) // 2)
+
+    def cmd_drop(self, addr):
+        # Through the template's Disconnect, which also clears its own "connected" flag (else the
+        # next Connect fails with AlreadyConnected).
+        path = device_path(self.adapter, addr)
+        dbus.Interface(self.bus.get_object(BLUEZ, path, introspect=False), 'org.bluez.Device1').Disconnect()
+        self.update(path, 'org.bluez.Device1', {'Connected': False, 'ServicesResolved': False})
+        return addr
+
+    def cmd_shimmer(self, addr):
+        self.shimmer.add(addr.upper())
+        return addr
+
+    def cmd_spp_mute(self, addr):
+        self.mute.add(addr.upper())
+        return addr
+
+    def cmd_shimmer_drop(self, addr):
+        link = self.links.pop(addr.upper(), None)
+        if not link:
+            raise RuntimeError('no RFCOMM connection to ' + addr)
+        link.close()
+        return addr
+
+    def on_stdin(self, fd, _cond):
+        data = os.read(fd, 4096)
+        if not data:
+            loop.quit()
+            return False
+        self.pending += data
+        while b'\n' in self.pending:
+            line, self.pending = self.pending.split(b'\n', 1)
+            if not self.run(line.decode().split()):
+                loop.quit()
+                return False
+        return True
+
+    def run(self, words):
+        if not words:
+            return True
+        if words[0] == 'quit':
+            out('ok quit')
+            return False
+        handler = getattr(self, 'cmd_' + words[0].replace('-', '_'), None)
+        if handler is None:
+            out('error unknown command ' + words[0])
+            return True
+        try:
+            out(f'ok {handler(*words[1:])}')
+        except Exception as e:  # reported to the test, which fails with the message
+            out(f'error {words[0]}: {e}')
+        return True
+
+
+def wait_for_bluez(bus, seconds):
+    daemon = dbus.Interface(bus.get_object('org.freedesktop.DBus', '/org/freedesktop/DBus'),
+                            'org.freedesktop.DBus')
+    deadline = GLib.get_monotonic_time() + seconds * 1_000_000
+    while GLib.get_monotonic_time() < deadline:
+        if daemon.NameHasOwner(BLUEZ):
+            return True
+        GLib.usleep(20_000)
+    return False
+
+
+if __name__ == '__main__':
+    if len(sys.argv) != 2:
+        sys.exit('usage: bluez_mock_peer.py CLIENT_PID  (DBUS_SYSTEM_BUS_ADDRESS must be private)')
+    dbus.mainloop.glib.DBusGMainLoop(set_as_default=True)
+    peer = Peer(int(sys.argv[1]))
+    if not wait_for_bluez(peer.bus, 10):
+        out('error org.bluez did not appear on the bus')
+        sys.exit(1)
+    loop = GLib.MainLoop()
+    GLib.io_add_watch(sys.stdin.fileno(), GLib.IO_IN | GLib.IO_HUP, peer.on_stdin)
+    out('ready')
+    loop.run()
+    for link in list(peer.links.values()):
+        link.close()
