@@ -27,14 +27,15 @@ add_library(lodestone_core STATIC
   survey/plan_scale.cpp
   survey/site_summary.cpp
   sim/demo_site.cpp
+  sim/robot_run.cpp
 )
 # core/io, core/ratslam and core/calibration list their sources in their own files.
 include(io/sources.cmake)
 include(ratslam/sources.cmake)
 include(calibration/sources.cmake)
 include(protocols/sources.cmake)
-include(report/sources.cmake)
 include(diagnostics/sources.cmake)
+include(report/sources.cmake)
 target_include_directories(lodestone_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_core PUBLIC Eigen3::Eigen SQLite::SQLite3 PRIVATE lodestone_flags)
 set_target_properties(lodestone_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,4 +5,5 @@ lodestone_gtest(test_core_ratslam
   test_experience_map.cpp
   test_odometry.cpp
   test_ratslam.cpp
+  test_robot_run.cpp
 )
