@@ -7,8 +7,8 @@ script, and talks to it over stdin/stdout, one line per command:
   adapter NAME                     AddAdapter (e.g. hci0)
   power on|off                     the adapter's Powered property
   device ADDR NAME [UUID ...]      AddDevice, with the service UUIDs it advertises
-  service ADDR SVC CHAR:FLAGS ...  a GATT service with characteristics (flags: read,write,notify);
-                                   notify characteristics get a CCCD (0x2902) descriptor
+  service ADDR SVC CHAR:FLAGS ...  a GATT service with characteristics (flags: read,write,notify,
+                                   nostartnotify); notify characteristics get a CCCD (0x2902)
   notify ADDR CHAR HEX             push a characteristic Value (a notification)
   drop ADDR                        the device goes away: Connected/ServicesResolved false
   shimmer ADDR                     answer RFCOMM (SPP) connections to ADDR as a Shimmer3 would
@@ -290,16 +290,22 @@ class Peer:
         for spec in chars:
             uuid, flags = spec.split(':')
             flags = flags.split(',')
+            # "nostartnotify": a characteristic without StartNotify, so Qt's CCCD write fails
+            # (DescriptorWriteError) while Value changes still arrive, as seen with some stacks.
+            methods = [('ReadValue', 'a{sv}', 'ay', 'ret = dbus.Array([], signature="y")'),
+                       ('WriteValue', 'aya{sv}', '', '')]
+            if 'nostartnotify' in flags:
+                flags.remove('nostartnotify')
+                methods += [('StartNotify', '', '', 'raise dbus.exceptions.DBusException('
+                             '"StartNotify refused by the test", name="org.bluez.Error.NotSupported")')]
+            else:
+                methods += [('StartNotify', '', '', ''), ('StopNotify', '', '', '')]
             ch = f'{svc}/char{self.handle:04x}'
             self.handle += 1
             self.add_object(ch, 'org.bluez.GattCharacteristic1', {
                 'UUID': dbus.String(uuid.lower()), 'Service': dbus.ObjectPath(svc),
                 'Value': dbus.Array([], signature='y'), 'Notifying': dbus.Boolean(False),
-                'Flags': dbus.Array(flags, signature='s')}, [
-                    ('ReadValue', 'a{sv}', 'ay', 'ret = dbus.Array([], signature="y")'),
-                    ('WriteValue', 'aya{sv}', '', ''),
-                    ('StartNotify', '', '', ''),
-                    ('StopNotify', '', '', '')])
+                'Flags': dbus.Array(flags, signature='s')}, methods)
             self.chars[(addr.upper(), uuid.lower())] = ch
             if 'notify' in flags:
                 desc = f'{ch}/desc{self.handle:04x}'

@@ -238,7 +238,8 @@ class TestBluetooth : public QObject {
     QVERIFY(ok(QStringLiteral("device %1 Custom").arg(addr)));
     QVERIFY(ok(QStringLiteral("service %1 0000180f-0000-1000-8000-00805f9b34fb 00002a19-0000-1000-8000-00805f9b34fb:read")
                    .arg(addr)));
-    QVERIFY(ok(QStringLiteral("service %1 %2 %3:notify").arg(addr, svc, chr)));
+    // Without StartNotify the CCCD write fails in Qt (DescriptorWriteError); the source goes on.
+    QVERIFY(ok(QStringLiteral("service %1 %2 %3:notify,nostartnotify").arg(addr, svc, chr)));
     BleOptions o;
     o.address = addr;
     o.profile = BleProfile::GattValues;
@@ -247,9 +248,11 @@ class TestBluetooth : public QObject {
     o.gatt.mag_index = {1, 2, 3};
     BleSource source(o);
     Recorder rec(&source);
+    QSignalSpy warnings(&source, &BleSource::notificationWarning);
     source.start();
     QVERIFY2(waitState(source, State::Streaming), qPrintable(rec.errors.join('\n')));
-    QVERIFY(!mock_->takeEvent(QStringLiteral("start-notify ") + chr).isEmpty());
+    QVERIFY(warnings.count() == 1 || warnings.wait(3000));
+    QCOMPARE(source.state(), State::Streaming);
     QVERIFY(ok(QStringLiteral("notify %1 %2 %3").arg(addr, chr, hexFloats({99.0f, 21.5f, -4.25f, 38.0f}))));
     QVERIFY(rec.waitSamples(1));
     QCOMPARE(rec.samples[0].mag.x(), 21.5);
