@@ -31,6 +31,7 @@ if(LODESTONE_BUILD_GUI)
   set(CMAKE_AUTOMOC ON)
   set(CMAKE_AUTOUIC ON)
   set(CMAKE_AUTORCC ON)
+  add_subdirectory(src/report)  # Qt Gui rendering of the evaluation report, for the CLI and the GUI
   if(LODESTONE_BUILD_APP)
     add_subdirectory(src/sensors)
     add_subdirectory(src/models)

@@ -9,5 +9,6 @@ add_executable(lodestone-cli
 # One file per verb; each registers itself (see verbs.h), so adding a verb is one line here.
 include(verbs.cmake)
 target_link_libraries(lodestone-cli PRIVATE lodestone_core Qt6::Gui lodestone_flags)
+target_link_libraries(lodestone-cli PRIVATE lodestone_report)  # the PDF report (src/report)
 target_compile_definitions(lodestone-cli PRIVATE LODESTONE_VERSION="${PROJECT_VERSION}")
 install(TARGETS lodestone-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -11,3 +11,4 @@ target_sources(lodestone-cli PRIVATE
 target_sources(lodestone-cli PRIVATE verb_calibrate.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam_tune.cpp)
+target_sources(lodestone-cli PRIVATE verb_report.cpp)
