@@ -12,6 +12,8 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  slam_input.cpp
+  slam_model.cpp
 )
 target_include_directories(lodestone_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_models
