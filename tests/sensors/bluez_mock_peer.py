@@ -13,6 +13,7 @@ script, and talks to it over stdin/stdout, one line per command:
   drop ADDR                        the device goes away: Connected/ServicesResolved false
   shimmer ADDR                     answer RFCOMM (SPP) connections to ADDR as a Shimmer3 would
   spp-mute ADDR                    accept RFCOMM connections to ADDR but never answer
+  spp-text ADDR HEX                a serial bridge: repeat the text line HEX every 10 ms
   shimmer-drop ADDR                close the current RFCOMM connection mid-stream
   quit
 
@@ -65,8 +66,9 @@ def calibration_block(offset, sens, align):
 class ShimmerLink:
     """One RFCOMM connection: answers BtStream commands and streams data packets."""
 
-    def __init__(self, sock, mute=False):
-        self.mute = mute
+    def __init__(self, sock, mute=False, text=None):
+        self.mute = mute or text is not None
+        self.text = text
         self.sock = sock
         self.sock.setblocking(False)
         self.rx = b''
@@ -76,6 +78,8 @@ class ShimmerLink:
         self.timer = None
         self.sent = 0
         self.watch = GLib.io_add_watch(sock.fileno(), GLib.IO_IN | GLib.IO_HUP | GLib.IO_ERR, self.on_io)
+        if text is not None:  # an SPP serial bridge: text lines from the start, commands ignored
+            self.timer = GLib.timeout_add(10, self.tick)
 
     def send(self, data):
         try:
@@ -138,6 +142,10 @@ class ShimmerLink:
                 out(f'event shimmer-unknown {cmd:02x}')
 
     def tick(self):
+        if self.text is not None:
+            self.send(self.text)
+            self.sent += 1
+            return True
         self.ticks = (self.ticks + self.divisor) & 0xFFFF
         packet = b'\x00' + struct.pack('<H', self.ticks)
         for ch in self.channels:
@@ -171,6 +179,7 @@ class Peer:
         self.profiles = {}     # uuid -> profile object path Qt registered
         self.shimmer = set()   # addresses answering SPP
         self.mute = set()      # addresses that accept SPP connections but never answer
+        self.text = {}         # address -> the text line an SPP serial bridge repeats
         self.links = {}        # addr -> ShimmerLink
         self.gatt_devices = set()
         self.handle = 0x10
@@ -210,7 +219,7 @@ class Peer:
             out('event cccd-write ' + bytes(args[0]).hex())
         elif name == 'ConnectProfile' and path:
             addr = self.addr_of(path)
-            if addr in self.shimmer or addr in self.mute:
+            if addr in self.shimmer or addr in self.mute or addr in self.text:
                 GLib.idle_add(self.new_connection, addr, path, str(args[0]).lower())
 
     def addr_of(self, path):
@@ -256,7 +265,7 @@ class Peer:
         old = self.links.pop(addr, None)
         if old:
             old.close()
-        self.links[addr] = ShimmerLink(ours, mute=addr in self.mute)
+        self.links[addr] = ShimmerLink(ours, mute=addr in self.mute, text=self.text.get(addr))
         obj = self.bus.get_object(client, profile, introspect=False)
         dbus.Interface(obj, 'org.bluez.Profile1').NewConnection(
             dbus.ObjectPath(dev_path), fd, dbus.Dictionary({}, signature='sv'),
@@ -335,6 +344,10 @@ class Peer:
 
     def cmd_shimmer(self, addr):
         self.shimmer.add(addr.upper())
+        return addr
+
+    def cmd_spp_text(self, addr, hexline):
+        self.text[addr.upper()] = bytes.fromhex(hexline)
         return addr
 
     def cmd_spp_mute(self, addr):

@@ -93,6 +93,10 @@ class TestBluetooth : public QObject {
     QVERIFY2(mock_->start(QStringLiteral(LODESTONE_BLUEZ_PEER), &why), qPrintable(why));
   }
 
+  void init() {
+    if (mock_) mock_->discardEvents();
+  }
+
   void cleanupTestCase() {
     delete mock_;  // stops the peer and dbusmock by PID
     mock_ = nullptr;
@@ -315,6 +319,30 @@ class TestBluetooth : public QObject {
     QVERIFY(!mock_->takeEvent(QStringLiteral("stopped")).isEmpty());
     QVERIFY(waitState(source, State::Disconnected, 3000));
     QCOMPARE(source.statistics().parse.total_rejected(), std::uint64_t{0});
+  }
+
+  void rfcommSerialBridgeLineProtocolDetected() {
+    const QString addr = QStringLiteral("00:11:22:33:44:09");
+    QVERIFY(ok(QStringLiteral("device %1 HC-05 %2").arg(addr, kSpp)));
+    const QByteArray line = "Raw:0,0,8192,0,0,0,125,-50,-400\r\n";  // MotionCal counts: mag 10 per uT
+    QVERIFY(ok(QStringLiteral("spp-text %1 %2").arg(addr, QString::fromLatin1(line.toHex()))));
+    BluetoothClassicOptions o;
+    o.address = addr;  // no protocol: detected from the first lines
+    BluetoothClassicSource source(o);
+    Recorder rec(&source);
+    QSignalSpy detected(&source, &BluetoothClassicSource::protocolDetected);
+    source.start();
+    QVERIFY2(waitState(source, State::Streaming), qPrintable(rec.errors.join('\n')));
+    QVERIFY(rec.waitSamples(3));
+    QCOMPARE(detected.count(), 1);
+    QCOMPARE(detected[0][0].toString(), QStringLiteral("motioncal"));
+    QCOMPARE(rec.samples[0].mag.x(), 12.5);
+    QCOMPARE(rec.samples[0].mag.y(), -5.0);
+    QCOMPARE(rec.samples[0].mag.z(), -40.0);
+    QVERIFY(mock_->takeEvent(QStringLiteral("shimmer-rx"), 0).isEmpty());  // nothing sent to a bridge
+    source.stop();
+    QCOMPARE(source.state(), State::Disconnected);
+    QVERIFY(!mock_->takeEvent(QStringLiteral("rfcomm-closed")).isEmpty());
   }
 
   void rfcommSilentDeviceTimesOut() {

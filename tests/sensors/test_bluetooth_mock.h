@@ -52,6 +52,11 @@ class BluezMock {
   // Waits until an "event <prefix>..." line has arrived (also one that came earlier and was not
   // yet taken); returns it without "event ", or an empty string after timeoutMs.
   QString takeEvent(const QString& prefix, int timeoutMs = 5000);
+  // Forgets the events not yet taken (those of an earlier test).
+  void discardEvents() {
+    readLines();
+    events_.clear();
+  }
   // Every event line received so far (without "event "), taken or not.
   const QStringList& allEvents() const { return seen_; }
   QString log() const;  // the dbusmock log, for failure messages
