@@ -9,49 +9,31 @@
 #include "calibration/apply_calibration.h"
 #include "calibration/calibrator.h"
 #include "calibration/tilt_compensation.h"
-#include "io/csv_reader.h"
 #include "io/io_error.h"
 #include "io/json_writer.h"
+#include "io/raw_log.h"
 #include "verbs.h"
 
 namespace lodestone::cli {
 
 namespace {
 
-// A calibration log needs no positions, so walk_csv (which requires x, y) does not fit: only
-// t, mx, my, mz are required; ax, ay, az are read when all three columns exist. A NaN or infinite
-// magnetometer value fails with its line unless `skip_non_finite`, which drops and counts the row.
+// A calibration log needs no positions, so walk_csv (which requires x, y) does not fit: a Lodestone
+// raw log (what `record` writes) or any CSV with t, mx, my, mz (ax, ay, az read when present). A NaN
+// or infinite value fails with its line unless `skip_non_finite`, which drops and counts the row;
+// other bad lines always fail, and an unfinished last line of a raw log (a crash) is dropped.
 std::vector<RawSample> load_calibration_log(const std::string& path, bool skip_non_finite, std::size_t& skipped) {
-  const CsvTable table = read_csv(path);
-  const auto col = [&](const char* name) {
-    const auto c = table.column(name);
-    if (!c) throw IoError(IoError::Kind::BadFormat, table.source + ": no column '" + name + "' (needs t,mx,my,mz)");
-    return *c;
-  };
-  const std::size_t ct = col("t"), cx = col("mx"), cy = col("my"), cz = col("mz");
-  const auto ax = table.column("ax"), ay = table.column("ay"), az = table.column("az");
-  const bool has_accel = ax && ay && az;
-  std::vector<RawSample> samples;
-  samples.reserve(table.rows.size());
-  for (const auto& row : table.rows) {
-    RawSample s;
-    s.t = table.number(row, ct);
-    s.mag = Vec3(table.number(row, cx), table.number(row, cy), table.number(row, cz));
-    if (!s.mag.allFinite()) {
-      if (!skip_non_finite)
-        throw IoError(IoError::Kind::BadFormat, table.where(row) +
-                                                    ": non-finite magnetometer value (--skip-non-finite drops such rows)");
+  RawLog log = read_raw_log(path);
+  for (const auto& bad : log.bad_lines) {
+    if (bad.non_finite && skip_non_finite) {
       ++skipped;
       continue;
     }
-    if (has_accel) {
-      const auto a = table.optional_number(row, *ax), b = table.optional_number(row, *ay),
-                 c = table.optional_number(row, *az);
-      if (a && b && c) s.accel = Vec3(*a, *b, *c);
-    }
-    samples.push_back(s);
+    throw IoError(IoError::Kind::BadFormat,
+                  path + ":" + std::to_string(bad.line) + ": " + bad.reason +
+                      (bad.non_finite ? " (--skip-non-finite drops such rows)" : ""));
   }
-  return samples;
+  return std::move(log.samples);
 }
 
 // Mean tilt-compensated V and H of the calibrated samples taken while the device was still.
@@ -252,7 +234,7 @@ Verb calibrate_verb() {
   VerbSpec s;
   s.name = "calibrate";
   s.synopsis = "LOG [options]";
-  s.summary = "Hard-iron calibration from a rotation log (CSV t,mx,my,mz[,ax,ay,az]).";
+  s.summary = "Hard-iron calibration from a rotation log (a raw log from record, or CSV t,mx,my,mz[,ax,ay,az]).";
   s.options = {
       {"model", "MODEL", "auto (default: the simplest the data support), sphere, ellipsoid, axis-ellipsoid or circle"},
       {"plane", "xy|xz|yz", "for a circle: the plane of the rotation (default: detected)"},

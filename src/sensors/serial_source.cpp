@@ -104,9 +104,10 @@ void SerialSource::onPortError(QSerialPort::SerialPortError error) {
   }
   const QString reason = port_.errorString();
   port_.clearError();
-  if (error == QSerialPort::ResourceError) {
-    // Unplugged, or the other end of a pty closed: QSerialPort cannot recover the descriptor.
-    onDisconnected(reason);
+  if (error == QSerialPort::ResourceError || error == QSerialPort::ReadError) {
+    // Unplugged (ResourceError), or the far end of a pty closed, which reads as end-of-file and
+    // comes as ReadError with a stale errno, again on every notification: the descriptor is dead.
+    onDisconnected(error == QSerialPort::ReadError ? tr("the device stopped answering reads") : reason);
     return;
   }
   emit errorOccurred(tr("%1: %2").arg(path_, reason));

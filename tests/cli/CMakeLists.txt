@@ -7,3 +7,13 @@ set_target_properties(test_cli PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
 add_dependencies(test_cli lodestone-cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# The live-source verbs (record, sensor-test): only with the sensors library.
+if(TARGET lodestone_sensors)
+  add_executable(test_cli_sensors test_cli_sensors.cpp)
+  target_link_libraries(test_cli_sensors PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_cli_sensors PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>")
+  set_target_properties(test_cli_sensors PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+  add_dependencies(test_cli_sensors lodestone-cli)
+  gtest_discover_tests(test_cli_sensors DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 120)
+endif()
