@@ -12,6 +12,10 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  sensor_monitor_model.cpp
+  sensor_statistics_model.cpp
+  diagnostics_static_test_model.cpp
+  diagnostics_interference_model.cpp
   slam_input.cpp
   slam_model.cpp
 )
