@@ -13,4 +13,6 @@ target_sources(lodestone_core PRIVATE
   calibration/apply_calibration.cpp
   calibration/tilt_compensation.cpp
   calibration/synthetic_rotation.cpp
+  calibration/calibration_record.cpp
+  calibration/device_calibration.cpp
 )

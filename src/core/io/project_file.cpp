@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "io/file_access.h"
+#include "io/project_calibrations.h"
 #include "io/project_lock.h"
 #include "io/project_rows.h"
 #include "io/project_schema.h"
@@ -111,6 +112,7 @@ Project ProjectFile::load() const {
   impl_->db.exec("BEGIN");
   try {
     Project p = read_project_rows(impl_->db);
+    read_calibration_details(impl_->db, p);
     impl_->db.exec("COMMIT");
     return p;
   } catch (...) {
@@ -171,7 +173,8 @@ void ProjectFile::save(const Project& project) {
     for (std::size_t k = 0; k < project.calibrations.size(); ++k) {
       const CalibrationRecord& c = project.calibrations[k];
       if (keep_cal.count(c.id) != static_cast<std::size_t>(explicit_pass)) continue;
-      rows.put_calibration(static_cast<std::int64_t>(k), c, explicit_pass ? c.id : 0);
+      const std::int64_t cal_id = rows.put_calibration(static_cast<std::int64_t>(k), c, explicit_pass ? c.id : 0);
+      write_calibration_details(db, cal_id, c);
     }
   }
   tx.commit();
@@ -255,6 +258,7 @@ void ProjectFile::save_calibration(CalibrationRecord& record) {
     if (st.step()) seq = st.column_int64(0);  // replacing keeps its place in the list
   }
   const std::int64_t id = rows.put_calibration(seq, record, record.id);
+  write_calibration_details(impl_->db, id, record);
   tx.commit();
   record.id = id;
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "io/file_access.h"
+#include "io/project_calibrations.h"
 
 namespace lodestone {
 
@@ -121,6 +122,7 @@ void create_project_schema(SqliteDb& db) {
           "; PRAGMA user_version = " + std::to_string(kProjectSchemaVersion) + ";");
   SqliteTransaction tx(db);
   db.exec(kSchemaSql);
+  ensure_calibration_details_table(db);
   SqliteStatement put = db.prepare("INSERT INTO meta(key, value) VALUES (?1, ?2)");
   put.bind(1, "application").bind(2, "lodestone").run();
   put.bind(1, "schema_version").bind(2, std::to_string(kProjectSchemaVersion)).run();

@@ -11,6 +11,7 @@ target_sources(lodestone_core PRIVATE
   io/project_rows.cpp
   io/project_file.cpp
   io/project_lock.cpp
+  io/project_calibrations.cpp
   io/fingerprint_csv.cpp
   io/walk_csv.cpp
   io/raw_log.cpp

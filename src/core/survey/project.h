@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,20 @@ struct CalibrationRecord {
   double fit_error_pct = 0.0;
   double date = 0.0;                  // Unix seconds
   int sample_count = 0;
+  // The fit's full account (io/project_calibrations.cpp stores it beside the row above; records from
+  // files written before it have model_key "" and NaN metrics).
+  std::string model_key;              // calibration/calibration.h model_key(): "circle", "sphere", ...
+  std::string model_reason;           // why the calibrator chose that model
+  double gaps_pct = std::numeric_limits<double>::quiet_NaN();
+  double variance_pct = std::numeric_limits<double>::quiet_NaN();
+  double wobble_pct = std::numeric_limits<double>::quiet_NaN();
+  double residual_rms_ut = std::numeric_limits<double>::quiet_NaN();
+  bool accepted = false;              // the acceptance gate's verdict when it was saved
+  // A planar rotation cannot see the offset along its rotation axis (0 and false there).
+  std::array<bool, 3> offset_known = {true, true, true};
+  // The user allowed the soft-iron matrix for compass headings. Localization data never get it:
+  // the building's soft iron is the fingerprint (paper Sec. II-A2).
+  bool soft_iron_heading_only = false;
 };
 
 struct SiteData {
