@@ -17,3 +17,12 @@ if(TARGET lodestone_sensors)
   add_dependencies(test_cli_sensors lodestone-cli)
   gtest_discover_tests(test_cli_sensors DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 120)
 endif()
+
+# `report`: the PDF's text against evaluate/localize --json (needs pdftotext; skipped without it).
+add_executable(test_cli_report test_cli_report.cpp)
+target_link_libraries(test_cli_report PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cli_report PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>")
+set_target_properties(test_cli_report PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+add_dependencies(test_cli_report lodestone-cli)
+gtest_discover_tests(test_cli_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
