@@ -11,6 +11,10 @@ add_library(lodestone_gui STATIC
   localize_page_bars.cpp
   localize_readout.cpp
   posterior_layer.cpp
+  slam_page.cpp
+  slam_map_view.cpp
+  slam_match_charts.cpp
+  slam_params_panel.cpp
 )
 target_include_directories(lodestone_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lodestone_gui PUBLIC lodestone_models Qt6::Widgets Qt6::Charts PRIVATE lodestone_flags)

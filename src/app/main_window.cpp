@@ -19,6 +19,7 @@
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
 #include "localize_page.h"
+#include "slam_page.h"
 #include "project_model.h"
 #include "source_manager.h"
 
@@ -67,6 +68,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   addPage(evaluation_, tr("Evaluation"));
   localize_ = new LocalizePage(project_, this);
   addPage(localize_, tr("Localize"));
+  addPage(new SlamPage(project_, sources_, this), tr("SLAM"));
   nav_->setCurrentRow(0);
 
   connect(project_, &models::ProjectModel::projectChanged, this, &MainWindow::updateSites);

@@ -16,3 +16,12 @@ target_compile_definitions(test_localize_page PRIVATE
 add_test(NAME test_localize_page COMMAND test_localize_page)
 set_tests_properties(test_localize_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The SLAM page on the demo robot and a replayed Kok-Solin walk (issue 6), with its screenshots.
+add_executable(test_slam_page test_slam_page.cpp)
+target_link_libraries(test_slam_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_slam_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots" LODESTONE_DATASETS="${LODESTONE_DATASETS}")
+add_test(NAME test_slam_page COMMAND test_slam_page)
+set_tests_properties(test_slam_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)
