@@ -10,6 +10,7 @@
 #include <QLowEnergyDescriptor>
 
 #include "protocols/ble_uuids.h"
+#include "protocols/thingy52_decoder.h"
 
 namespace lodestone::sensors {
 
@@ -260,6 +261,7 @@ void BleSource::onServiceState(QLowEnergyService::ServiceState s) {
     return;
   }
   candidates_.clear();
+  if (options_.profile == BleProfile::Thingy52 && options_.thingyMotionHz > 0) configureThingy();
   service_->writeDescriptor(cccd, notify ? QLowEnergyCharacteristic::CCCDEnableNotification
                                          : QLowEnergyCharacteristic::CCCDEnableIndication);
   connectTimer_.stop();
@@ -267,6 +269,25 @@ void BleSource::onServiceState(QLowEnergyService::ServiceState s) {
   everConnected_ = true;
   attempts_ = 0;
   setState(State::Streaming);
+}
+
+void BleSource::configureThingy() {
+  const QLowEnergyCharacteristic cfg = service_->characteristic(uuidOf(ble::kThingyMotionConfig));
+  if (!cfg.isValid() || !(cfg.properties() & QLowEnergyCharacteristic::Write)) {
+    emit notificationWarning(tr("%1 has no writable motion configuration; its raw-data rate is left as it is.")
+                                 .arg(options_.address));
+    return;
+  }
+  // Keep the device's other settings (read during service discovery); only the frequency changes.
+  QByteArray value = cfg.value();
+  if (value.size() != 9) {
+    const auto defaults = thingy52_motion_config_bytes({});
+    value = QByteArray(reinterpret_cast<const char*>(defaults.data()), static_cast<qsizetype>(defaults.size()));
+  }
+  const auto hz = static_cast<std::uint16_t>(options_.thingyMotionHz);
+  value[6] = static_cast<char>(hz & 0xFF);
+  value[7] = static_cast<char>(hz >> 8);
+  service_->writeCharacteristic(cfg, value);
 }
 
 void BleSource::onServiceError(QLowEnergyService::ServiceError e) {

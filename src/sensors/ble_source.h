@@ -27,6 +27,9 @@ struct BleOptions {
   // the characteristic and its layout are in `gatt` (an empty service UUID searches every service).
   std::optional<lodestone::ProtocolOptions> lineProtocol;
   lodestone::GattValuesOptions gatt;
+  // Thingy52: the raw-data rate (motion processing frequency, 1..200 Hz) written to the motion
+  // configuration before notifications are enabled; 0 leaves the device's setting.
+  int thingyMotionHz = 0;
   bool randomAddress = false;    // many peripherals (a Thingy:52) advertise a random static address
   int connectTimeoutMs = 20000;  // connect + service discovery
   int reconnectDelayMs = 2000;
@@ -69,6 +72,7 @@ class BleSource : public ParsedStreamSource {
   void onServiceState(QLowEnergyService::ServiceState s);
   void onServiceError(QLowEnergyService::ServiceError e);
   void onCharacteristicChanged(const QLowEnergyCharacteristic& c, const QByteArray& value);
+  void configureThingy();
   void connectionLost(const QString& message);
   void giveUp(const QString& message);
 

@@ -136,6 +136,9 @@ std::unique_ptr<SampleSource> lowEnergy(const SourceUri& uri) {
   const QString profile = uri.profile.isEmpty() ? QStringLiteral("thingy52") : uri.profile.toLower();
   if (profile == QLatin1String("thingy52") || profile == QLatin1String("thingy")) {
     o.profile = BleProfile::Thingy52;
+    known << QStringLiteral("rate");
+    if (uri.query.contains(QStringLiteral("rate")))
+      o.thingyMotionHz = static_cast<int>(std::lround(number(uri, QStringLiteral("rate"), 1, 200)));
   } else if (profile == QLatin1String("nus") || profile == QLatin1String("uart")) {
     o.profile = BleProfile::NordicUart;
     QStringList items;

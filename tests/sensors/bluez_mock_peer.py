@@ -9,7 +9,8 @@ script, and talks to it over stdin/stdout, one line per command:
   device ADDR NAME [UUID ...]      AddDevice, with the service UUIDs it advertises
   service ADDR SVC CHAR:FLAGS ...  a GATT service with characteristics (flags: read,write,notify,
                                    nostartnotify); notify characteristics get a CCCD (0x2902)
-  notify ADDR CHAR HEX             push a characteristic Value (a notification)
+  notify ADDR CHAR HEX             push a characteristic Value (a notification; also what
+                                   ReadValue answers)
   drop ADDR                        the device goes away: Connected/ServicesResolved false
   shimmer ADDR                     answer RFCOMM (SPP) connections to ADDR as a Shimmer3 would
   spp-mute ADDR                    accept RFCOMM connections to ADDR but never answer
@@ -18,7 +19,7 @@ script, and talks to it over stdin/stdout, one line per command:
   quit
 
 Each command answers "ok ..." or "error ...". Asynchronous "event ..." lines report what Qt did
-(connect, start-notify, cccd-write, rfcomm-connected, shimmer-rx HEX, streaming, stopped).
+(connect, start-notify, cccd-write, char-write, rfcomm-connected, shimmer-rx HEX, streaming, stopped).
 
 What BlueZ itself would do and the template does not: after Device1.Connect the mock must set
 Connected and ServicesResolved (Qt waits for ServicesResolved), and for SPP the test plays
@@ -217,6 +218,8 @@ class Peer:
             out(f'event start-notify {self.uuid_of(path)}')
         elif name == 'WriteValue' and path and '/desc' in path:
             out('event cccd-write ' + bytes(args[0]).hex())
+        elif name == 'WriteValue' and path:
+            out(f'event char-write {self.uuid_of(path)} ' + bytes(args[0]).hex())
         elif name == 'ConnectProfile' and path:
             addr = self.addr_of(path)
             if addr in self.shimmer or addr in self.mute or addr in self.text:
@@ -301,7 +304,7 @@ class Peer:
             flags = flags.split(',')
             # "nostartnotify": a characteristic without StartNotify, so Qt's CCCD write fails
             # (DescriptorWriteError) while Value changes still arrive, as seen with some stacks.
-            methods = [('ReadValue', 'a{sv}', 'ay', 'ret = dbus.Array([], signature="y")'),
+            methods = [('ReadValue', 'a{sv}', 'ay', 'ret = self.props["org.bluez.GattCharacteristic1"]["Value"]'),
                        ('WriteValue', 'aya{sv}', '', '')]
             if 'nostartnotify' in flags:
                 flags.remove('nostartnotify')

@@ -159,9 +159,13 @@ class TestBluetooth : public QObject {
     QVERIFY(ok(QStringLiteral("service %1 %2 %3:read,write %4:notify")
                    .arg(addr, str(lodestone::ble::kThingyMotionService), str(lodestone::ble::kThingyMotionConfig),
                         raw)));
+    // The motion configuration as the device reports it: 1000 ms, 1000 ms, 100 ms, 200 Hz, no wake.
+    const QString config = str(lodestone::ble::kThingyMotionConfig);
+    QVERIFY(ok(QStringLiteral("notify %1 %2 e803e8036400c80000").arg(addr, config)));
     BleOptions o;
     o.address = addr;
     o.profile = BleProfile::Thingy52;
+    o.thingyMotionHz = 50;
     o.reconnectDelayMs = 100;
     BleSource source(o);
     Recorder rec(&source);
@@ -169,6 +173,8 @@ class TestBluetooth : public QObject {
     source.start();
     QVERIFY2(waitState(source, State::Streaming), qPrintable(rec.errors.join('\n') + mock_->log()));
     QVERIFY(!mock_->takeEvent(QStringLiteral("start-notify ") + raw).isEmpty());
+    // Only the frequency changed, to 50 Hz.
+    QCOMPARE(mock_->takeEvent(QStringLiteral("char-write ") + config), QStringLiteral("char-write %1 e803e8036400320000").arg(config));
     // accel (0, 0, 1 g) Q6.10, gyro (1, 0, -2 deg/s) Q11.5, compass (20, -5, -40) uT Q12.4.
     const QString packet = hexInt16({0, 0, 1024, 32, 0, -64, 320, -80, -640});
     for (int i = 0; i < 5; ++i) QVERIFY(ok(QStringLiteral("notify %1 %2 %3").arg(addr, raw, packet)));

@@ -71,13 +71,14 @@ class TestBluetoothUri : public QObject {
 
   void bleProfiles() {
     QString error;
-    auto s = make(QStringLiteral("ble:C0:11:22:33:44:55?profile=thingy52&random=1"), &error);
+    auto s = make(QStringLiteral("ble:C0:11:22:33:44:55?profile=thingy52&random=1&rate=50"), &error);
     QVERIFY2(s, qPrintable(error));
     auto* ble = qobject_cast<BleSource*>(s.get());
     QVERIFY(ble);
     QCOMPARE(ble->id(), QStringLiteral("ble:C0:11:22:33:44:55"));
     QCOMPARE(ble->options().profile, BleProfile::Thingy52);
     QVERIFY(ble->options().randomAddress);
+    QCOMPARE(ble->options().thingyMotionHz, 50);
     QCOMPARE(ble->notifyUuid(), QBluetoothUuid(QStringLiteral("ef680406-9b35-4933-9b10-52ffa9740042")));
 
     s = make(QStringLiteral("ble:C0:11:22:33:44:55?profile=nus&protocol=numeric&columns=0,1,2&unit=gauss"), &error);
@@ -125,6 +126,7 @@ class TestBluetoothUri : public QObject {
     QTest::newRow("binary over uart") << "ble:C0:11:22:33:44:55?profile=nus&protocol=shimmer3" << "carries text lines";
     QTest::newRow("uart key on thingy") << "ble:C0:11:22:33:44:55?profile=thingy52&protocol=motioncal"
                                         << "Unknown option 'protocol'";
+    QTest::newRow("thingy rate") << "ble:C0:11:22:33:44:55?profile=thingy52&rate=500" << "'rate=500' must be a number from 1 to 200";
     QTest::newRow("random") << "ble:C0:11:22:33:44:55?random=yes" << "'random=yes'";
   }
   void bleRejects() {
