@@ -107,7 +107,7 @@ class TestBluetooth : public QObject {
     QSignalSpy errors(&scanner, &BluetoothScanner::errorOccurred);
     QSignalSpy finished(&scanner, &BluetoothScanner::finished);
     scanner.start(1000);
-    QVERIFY(finished.wait(3000) || finished.count() == 1);
+    QVERIFY(finished.count() == 1 || finished.wait(3000));  // emitted at once: nothing to scan with
     QCOMPARE(errors.count(), 1);
     QVERIFY2(errors[0][0].toString().contains(QLatin1String("No Bluetooth adapter")), qPrintable(errors[0][0].toString()));
     QVERIFY(ok(QStringLiteral("adapter hci0")));
