@@ -11,6 +11,10 @@ add_library(lodestone_gui STATIC
   localize_page_bars.cpp
   localize_readout.cpp
   posterior_layer.cpp
+  sensor_page.cpp
+  sensor_connect_panel.cpp
+  sensor_live_view.cpp
+  sensor_diagnostics_panel.cpp
   slam_page.cpp
   slam_map_view.cpp
   slam_match_charts.cpp

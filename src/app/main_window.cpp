@@ -21,6 +21,7 @@
 #include "localize_page.h"
 #include "slam_page.h"
 #include "project_model.h"
+#include "sensor_page.h"
 #include "source_manager.h"
 
 namespace lodestone::app {
@@ -63,6 +64,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   buildMenus();
 
   floorPlan_ = new FloorPlanPage(project_, this);
+  addPage(new SensorPage(sources_, this), tr("Sensor"));
   addPage(floorPlan_, tr("Floor plan"));
   evaluation_ = new EvaluationPage(project_, this);
   addPage(evaluation_, tr("Evaluation"));

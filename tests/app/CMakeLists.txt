@@ -25,3 +25,13 @@ target_compile_definitions(test_slam_page PRIVATE
 add_test(NAME test_slam_page COMMAND test_slam_page)
 set_tests_properties(test_slam_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Sensor page (issue 3): simulator through its URI, charts, statistics, static and interference
+# tests, bad sources, a 200 Hz stream measured; screenshots for review.
+add_executable(test_sensor_page test_sensor_page.cpp)
+target_link_libraries(test_sensor_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_sensor_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_sensor_page COMMAND test_sensor_page)
+set_tests_properties(test_sensor_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)
