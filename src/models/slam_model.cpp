@@ -105,6 +105,12 @@ std::size_t SlamModel::runSteps(std::size_t n, qint64 budgetMs) {
   std::size_t done = 0;
   while (done < n && !finished()) {
     const std::size_t k = position();
+    if (k >= input_.odometry.steps.size() || k >= input_.samples.size()) {
+      timer_.stop();
+      emit errorOccurred(tr("The input has odometry or readings for only part of its %1 steps.").arg(input_.size()));
+      emit stateChanged();
+      break;
+    }
     try {
       slam_->step(input_.odometry.steps[k], &input_.samples[k], input_.t[k]);
     } catch (const std::exception& e) {
