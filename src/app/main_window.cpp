@@ -23,6 +23,7 @@
 #include "project_model.h"
 #include "sensor_page.h"
 #include "source_manager.h"
+#include "survey_page.h"
 
 namespace lodestone::app {
 
@@ -66,6 +67,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   floorPlan_ = new FloorPlanPage(project_, this);
   addPage(new SensorPage(sources_, this), tr("Sensor"));
   addPage(floorPlan_, tr("Floor plan"));
+  addPage(new SurveyPage(project_, sources_, this), tr("Survey"));
   evaluation_ = new EvaluationPage(project_, this);
   addPage(evaluation_, tr("Evaluation"));
   localize_ = new LocalizePage(project_, this);

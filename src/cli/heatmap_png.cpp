@@ -54,7 +54,24 @@ void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std:
   auto to_px = [&](const Point2& pt) {
     return QPointF(map_origin.x() + (pt.x - r.origin_x) * s, map_origin.y() + (r.origin_y + h_m - pt.y) * s);
   };
+  const FloorPlan& plan = sd.site.plan;
+  const bool with_plan = o.draw_plan && plan.scaled() && !plan.image.empty();
+  if (with_plan) {
+    const QImage plan_image = QImage::fromData(plan.image.data(), static_cast<int>(plan.image.size()));
+    if (!plan_image.isNull()) {
+      // The plan's corners in site metres, then in output pixels; clipped to the mapped area.
+      const Point2 top_left = plan.to_site(0, 0);
+      const Point2 bottom_right = plan.to_site(plan_image.width(), plan_image.height());
+      p.save();
+      p.setClipRect(QRectF(map_origin, QSizeF(map_w, map_h)));
+      p.setRenderHint(QPainter::SmoothPixmapTransform);
+      p.drawImage(QRectF(to_px(top_left), to_px(bottom_right)), plan_image);
+      p.restore();
+    }
+  }
+  p.setOpacity(with_plan ? 0.75 : 1.0);
   p.drawImage(QRectF(map_origin, QSizeF(map_w, map_h)), field);
+  p.setOpacity(1.0);
 
   // Slashes over grid cells of the rooms that have no fingerprint, and over obstacles (Figure 7).
   p.setPen(QPen(QColor(90, 90, 90), 1.2));

@@ -16,6 +16,7 @@ struct HeatmapOptions {
   std::optional<double> lo, hi;         // fixed colour range (uT); automatic when unset
   bool reversed = false;
   bool show_points = true;
+  bool draw_plan = true;                // the site's scaled plan image under the map
   double pixels_per_metre = 40.0;
 };
 

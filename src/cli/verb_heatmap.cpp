@@ -1,5 +1,6 @@
 // `heatmap PROJECT -o FILE.png`: a site's field as an image (cell map or interpolated), as in the
 // paper's Figures 7-10.
+#include <cctype>
 #include <charconv>
 #include <iostream>
 
@@ -17,11 +18,16 @@ int run(const Args& args) {
   const Project project = load_input_project(args.positionals()[0]);
   const SiteData& sd = select_site(project, args.get("site"));
   HeatmapOptions o;
-  const std::string key = args.get_or("component", "f");
+  std::string key = args.get_or("component", "f");
+  for (char& ch : key) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));  // F or f
   const auto c = component_from_key(key);
   if (!c) throw UsageError("--component must be one of x, y, z, f, hp, v, h");
   o.component = *c;
-  o.interpolated = args.flag("interpolate");
+  const std::string method = args.get_or("method", args.flag("interpolate") ? "idw" : "cells");
+  if (method != "cells" && method != "idw") throw UsageError("--method must be cells or idw");
+  if (args.flag("interpolate") && method == "cells") throw UsageError("--interpolate contradicts --method cells");
+  o.interpolated = method == "idw";
+  o.draw_plan = !args.flag("no-plan");
   o.reversed = args.flag("reversed");
   o.show_points = !args.flag("hide-points");
   if (const auto range = args.get("range")) {
@@ -42,14 +48,16 @@ int run(const Args& args) {
 Verb heatmap_verb() {
   VerbSpec s;
   s.name = "heatmap";
-  s.synopsis = "PROJECT -o FILE.png [options]";
+  s.synopsis = "PROJECT [--component F] [--method cells|idw] [--range MIN:MAX] -o FILE.png";
   s.summary = "Draw a site's field map (cells or interpolated) with a legend in uT.";
   s.options = {{"output", "FILE", "image to write (.png)"},
                {"component", "x|y|z|f|hp|v|h", "component: X', Y', Z', F (default), H', tilt-compensated Z, H"},
-               {"interpolate", "", "inverse-distance interpolation, masked to the surveyed rooms"},
+               {"method", "cells|idw", "cell map (default, paper Figure 7) or inverse-distance interpolation masked to the surveyed rooms"},
+               {"interpolate", "", "the same as --method idw"},
                {"range", "LO:HI", "fixed colour range in uT (to compare surveys)"},
                {"reversed", "", "reverse the colour map"},
                {"hide-points", "", "do not mark the fingerprint positions"},
+               {"no-plan", "", "leave out the site's floor plan image"},
                {"site", "NAME", "site of the project"}};
   s.min_positionals = s.max_positionals = 1;
   return {s, run, 70};

@@ -12,6 +12,10 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  undo_commands.cpp
+  capture_session.cpp
+  survey_model.cpp
+  survey_walk_model.cpp
   sensor_monitor_model.cpp
   sensor_statistics_model.cpp
   diagnostics_static_test_model.cpp

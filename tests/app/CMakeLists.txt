@@ -35,3 +35,22 @@ target_compile_definitions(test_sensor_page PRIVATE
 add_test(NAME test_sensor_page COMMAND test_sensor_page)
 set_tests_properties(test_sensor_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Survey page: three simulator captures by click, undo, the project file and heatmap checked,
+# screenshots mid-capture and after (issue 5).
+add_executable(test_survey_page test_survey_page.cpp)
+target_link_libraries(test_survey_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_survey_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_survey_page COMMAND test_survey_page)
+set_tests_properties(test_survey_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)
+
+# The Routes and Report pages (issue 7): Table XI, route overlay, Figure 15, report and its exports.
+add_executable(test_routes_report_pages test_routes_report_pages.cpp)
+target_link_libraries(test_routes_report_pages PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_routes_report_pages PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_routes_report_pages COMMAND test_routes_report_pages)
+set_tests_properties(test_routes_report_pages PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -172,4 +173,29 @@ TEST(Cli, ClearErrorsOnBadInput) {
   r = cli("frobnicate");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_EQ(cli("evaluate --help").exit_code, 0);
+}
+
+TEST(Cli, HeatmapMethodComponentAndRangeOptions) {
+  const std::string project = (demo_dir() / "demo.lodestone").string();
+  const fs::path cells = work_dir() / "hm-cells.png", idw = work_dir() / "hm-idw.png";
+  CliRun r = cli("heatmap " + project + " --component F --method cells --range 30:70 -o " + cells.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  r = cli("heatmap " + project + " --component F --method idw --range 30:70 -o " + idw.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_GT(fs::file_size(cells), 10000u);
+  EXPECT_NE(slurp(cells), slurp(idw));  // the two methods draw different maps
+  // The older spelling still works and draws the same interpolated map.
+  const fs::path old = work_dir() / "hm-old.png";
+  r = cli("heatmap " + project + " --interpolate --range 30:70 -o " + old.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_EQ(slurp(old), slurp(idw));
+  r = cli("heatmap " + project + " --method kriging -o " + (work_dir() / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("--method must be cells or idw"), std::string::npos) << r.out;
+  r = cli("heatmap " + project + " --range 70:30 -o " + (work_dir() / "x.png").string());
+  EXPECT_EQ(r.exit_code, 2) << r.out;
 }
