@@ -115,6 +115,23 @@ class TestSourceUri : public QObject {
     QVERIFY(!makeSource(*parseSourceUri(QStringLiteral("replay:/nonexistent/walk.csv")), &e));
     QVERIFY2(e.contains(QStringLiteral("/nonexistent/walk.csv")), qPrintable(e));
   }
+
+  // The port list the Sensor page offers: keyed by device path, labelled for a combo box.
+  void portListEntries() {
+    lodestone::sensors::SerialPortEntry e;
+    e.name = QStringLiteral("ttyUSB0");
+    e.path = QStringLiteral("/dev/ttyUSB0");
+    e.description = QStringLiteral("CP2102 USB to UART Bridge Controller");
+    e.serialNumber = QStringLiteral("0001");
+    QCOMPARE(e.label(), QStringLiteral("ttyUSB0 - CP2102 USB to UART Bridge Controller (SN 0001)"));
+    e.description.clear();
+    e.serialNumber.clear();
+    QCOMPARE(e.label(), QStringLiteral("ttyUSB0"));
+    for (const auto& port : lodestone::sensors::SerialSource::availablePorts()) {
+      QVERIFY2(port.path.startsWith(QStringLiteral("/dev/")), qPrintable(port.path));
+      QVERIFY(port.label().startsWith(port.name));
+    }
+  }
 };
 
 QTEST_GUILESS_MAIN(TestSourceUri)
