@@ -4,6 +4,9 @@ add_library(lodestone_gui STATIC
   main_window.cpp
   floor_plan_page.cpp
   floor_plan_view.cpp
+  floor_plan_tools.cpp
+  heatmap_export.cpp
+  statistics_page.cpp
   color_legend.cpp
   evaluation_page.cpp
   error_cdf_chart.cpp

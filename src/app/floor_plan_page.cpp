@@ -7,6 +7,9 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QMessageBox>
+#include <QSlider>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
@@ -25,8 +28,11 @@
 #include "component_names.h"
 #include "fingerprint_table_model.h"
 #include "floor_plan_model.h"
+#include "floor_plan_tools.h"
 #include "floor_plan_view.h"
+#include "heatmap_export.h"
 #include "heatmap_model.h"
+#include "plan_editor.h"
 #include "project_model.h"
 
 namespace lodestone::app {
@@ -96,12 +102,20 @@ FloorPlanPage::FloorPlanPage(models::ProjectModel* project, QWidget* parent)
   split->setChildrenCollapsible(false);
 
   auto* layout = new QVBoxLayout(this);
+  tools_ = new FloorPlanTools(project_, plan_, view_, this);
+  layout->addWidget(tools_);
   layout->addWidget(buildControls());
+  layout->addWidget(buildMapControls());
   layout->addWidget(split, 1);
+  view_->setContextMenuPolicy(Qt::CustomContextMenu);
+  connect(view_, &QWidget::customContextMenuRequested, this, &FloorPlanPage::showViewMenu);
   layout->addWidget(readout_);
 
   connect(heatmap_, &HeatmapModel::changed, this, &FloorPlanPage::syncFromModel);
   connect(project_, &models::ProjectModel::siteChanged, this, &FloorPlanPage::updateComponentList);
+  connect(project_, &models::ProjectModel::siteChanged, this, &FloorPlanPage::updateCompareList);
+  connect(project_, &models::ProjectModel::projectChanged, this, &FloorPlanPage::updateCompareList);
+  updateCompareList();
   connect(view_, &FloorPlanView::hovered, this, &FloorPlanPage::showHover);
   updateComponentList();
   syncFromModel();
@@ -196,6 +210,121 @@ void FloorPlanPage::syncFromModel() {
   for (int i = 0; i < kSteps; ++i) ramp << heatmap_->rampColor(static_cast<double>(i) / (kSteps - 1));
   legend_->setRamp(ramp);
   legend_->setMessage(heatmap_->hasData() ? QString() : heatmap_->errorString());
+  threshold_->setEnabled(heatmap_->isDifference());
+  autoRange_->setEnabled(!heatmap_->isDifference());  // a difference map is always centred on 0
+  if (heatmap_->isDifference())
+    diffSummary_->setText(tr("%1 of %2 cells changed by more than %3 %4")
+                              .arg(heatmap_->changedCells().size())
+                              .arg(heatmap_->comparedCellCount())
+                              .arg(heatmap_->changeThreshold(), 0, 'f', 1)
+                              .arg(models::fieldUnit()));
+  else
+    diffSummary_->clear();
+}
+
+QWidget* FloorPlanPage::buildMapControls() {
+  auto* bar = new QWidget(this);
+  auto* row = new QHBoxLayout(bar);
+  row->setContentsMargins(0, 0, 0, 0);
+  points_ = new QCheckBox(tr("Points"), bar);
+  points_->setObjectName(QStringLiteral("showPoints"));
+  points_->setToolTip(tr("Mark where each fingerprint was measured"));
+  points_->setChecked(view_->pointsVisible());
+  connect(points_, &QCheckBox::toggled, view_, &FloorPlanView::setPointsVisible);
+  mapOpacity_ = new QSlider(Qt::Horizontal, bar);
+  mapOpacity_->setObjectName(QStringLiteral("mapOpacity"));
+  mapOpacity_->setRange(0, 100);
+  mapOpacity_->setValue(75);
+  mapOpacity_->setFixedWidth(90);
+  mapOpacity_->setToolTip(tr("Opacity of the field map over the plan"));
+  connect(mapOpacity_, &QSlider::valueChanged, this, [this](int v) { view_->setMapOpacity(v / 100.0); });
+
+  compare_ = new QComboBox(bar);
+  compare_->setObjectName(QStringLiteral("compareSelector"));
+  compare_->setToolTip(tr("Show this survey minus another survey of the same site, per grid cell "
+                          "(paper, Figures 9–10)"));
+  connect(compare_, &QComboBox::currentIndexChanged, this,
+          [this](int i) { heatmap_->setCompareSite(i < 0 ? -1 : compare_->itemData(i).toInt()); });
+  threshold_ = new QDoubleSpinBox(bar);
+  threshold_->setObjectName(QStringLiteral("changeThreshold"));
+  threshold_->setRange(0.0, 100.0);
+  threshold_->setDecimals(1);
+  threshold_->setSingleStep(0.5);
+  threshold_->setPrefix(QStringLiteral("|\u0394| > "));
+  threshold_->setSuffix(QStringLiteral(" ") + models::fieldUnit());
+  threshold_->setValue(heatmap_->changeThreshold());
+  threshold_->setKeyboardTracking(false);
+  threshold_->setToolTip(tr("Cells whose change exceeds this are outlined in red"));
+  connect(threshold_, &QDoubleSpinBox::valueChanged, heatmap_, &HeatmapModel::setChangeThreshold);
+  diffSummary_ = new QLabel(bar);
+  diffSummary_->setObjectName(QStringLiteral("differenceSummary"));
+
+  auto* exportButton = new QPushButton(tr("Export PNG\u2026"), bar);
+  exportButton->setObjectName(QStringLiteral("exportPngButton"));
+  exportButton->setToolTip(tr("Save the plan, the map, the legend and the scale bar as one image"));
+  connect(exportButton, &QPushButton::clicked, this, [this] {
+    QString path = QFileDialog::getSaveFileName(this, tr("Export heatmap"), QString(), tr("PNG images (*.png)"));
+    if (path.isEmpty()) return;
+    if (!path.endsWith(QStringLiteral(".png"), Qt::CaseInsensitive)) path += QStringLiteral(".png");
+    QString error;
+    if (!exportPng(path, &error)) QMessageBox::warning(this, tr("Cannot export the heatmap"), error);
+  });
+
+  row->addWidget(points_);
+  row->addSpacing(12);
+  row->addWidget(new QLabel(tr("Map opacity:"), bar));
+  row->addWidget(mapOpacity_);
+  row->addSpacing(12);
+  row->addWidget(new QLabel(tr("Compare with:"), bar));
+  row->addWidget(compare_);
+  row->addWidget(threshold_);
+  row->addWidget(diffSummary_);
+  row->addStretch(1);
+  row->addWidget(exportButton);
+  return bar;
+}
+
+void FloorPlanPage::updateCompareList() {
+  const QSignalBlocker block(compare_);
+  compare_->clear();
+  compare_->addItem(tr("\u2014 (field map)"), -1);
+  const QStringList names = project_->siteNames();
+  for (int i = 0; i < names.size(); ++i)
+    if (i != project_->currentSiteIndex()) compare_->addItem(names[i], i);
+  const int at = compare_->findData(heatmap_->compareSite());
+  compare_->setCurrentIndex(at < 0 ? 0 : at);
+  if (at < 0) heatmap_->setCompareSite(-1);
+}
+
+void FloorPlanPage::showViewMenu(const QPoint& pos) {
+  const QPointF site = FloorPlanView::toSite(view_->mapToScene(pos));
+  QMenu menu(this);
+  const auto& obstacles = plan_->obstacles();
+  for (int i = 0; i < obstacles.size(); ++i)
+    if (obstacles[i].containsPoint(site, Qt::OddEvenFill))
+      menu.addAction(tr("Remove this obstacle"), this, [this, i] { tools_->editor()->removeObstacle(i); });
+  const auto& rooms = plan_->rooms();
+  for (int i = 0; i < rooms.size(); ++i)
+    if (rooms[i].outline.containsPoint(site, Qt::OddEvenFill))
+      menu.addAction(tr("Remove room %1").arg(rooms[i].name), this, [this, i] { tools_->editor()->removeRoom(i); });
+  if (menu.isEmpty()) return;
+  menu.exec(view_->viewport()->mapToGlobal(pos));
+}
+
+QString FloorPlanPage::exportTitle() const {
+  QString what = heatmap_->title();
+  if (heatmap_->isDifference())
+    what = tr("%1 minus %2").arg(what, project_->siteNames().value(heatmap_->compareSite()));
+  const QString map = heatmap_->isDifference()                           ? tr("difference per cell")
+                      : heatmap_->mode() == HeatmapModel::Mode::Cells ? tr("cell map")
+                                                                         : tr("interpolated (IDW)");
+  return tr("%1 \u2014 %2, %3").arg(project_->currentSiteName(), what, map);
+}
+
+QImage FloorPlanPage::exportImage() const { return renderHeatmapExport(view_, legend_, exportTitle()); }
+
+bool FloorPlanPage::exportPng(const QString& path, QString* error) const {
+  return saveHeatmapExport(exportImage(), path, error);
 }
 
 void FloorPlanPage::updateComponentList() {

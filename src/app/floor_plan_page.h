@@ -2,12 +2,14 @@
 // range, reversed ramp), its colour legend, a hover read-out and the fingerprint table.
 #pragma once
 
+#include <QImage>
 #include <QWidget>
 
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QLabel;
+class QSlider;
 class QSortFilterProxyModel;
 class QTableView;
 
@@ -21,6 +23,7 @@ class ProjectModel;
 namespace lodestone::app {
 
 class ColorLegend;
+class FloorPlanTools;
 class FloorPlanView;
 
 class FloorPlanPage : public QWidget {
@@ -34,9 +37,17 @@ class FloorPlanPage : public QWidget {
   models::HeatmapModel* heatmapModel() const { return heatmap_; }
   models::FloorPlanModel* floorPlanModel() const { return plan_; }
   models::FingerprintTableModel* fingerprintModel() const { return fingerprints_; }
+  FloorPlanTools* tools() const { return tools_; }
+  // The picture "Export PNG" writes: plan, map, legend, scale bar and a title.
+  QImage exportImage() const;
+  bool exportPng(const QString& path, QString* error = nullptr) const;
 
  private:
   QWidget* buildControls();
+  QWidget* buildMapControls();
+  void updateCompareList();
+  void showViewMenu(const QPoint& pos);
+  QString exportTitle() const;
   void syncFromModel();        // heatmap settings -> controls and legend
   void updateComponentList();  // greys out components the site does not have
   void showHover(const QPointF& site);
@@ -57,6 +68,12 @@ class FloorPlanPage : public QWidget {
   QDoubleSpinBox* max_;
   QCheckBox* reversed_;
   QLabel* readout_;
+  FloorPlanTools* tools_;
+  QCheckBox* points_;
+  QSlider* mapOpacity_;
+  QComboBox* compare_;
+  QDoubleSpinBox* threshold_;
+  QLabel* diffSummary_;
 };
 
 }  // namespace lodestone::app

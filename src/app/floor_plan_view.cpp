@@ -90,6 +90,8 @@ FloorPlanView::FloorPlanView(models::FloorPlanModel* plan, models::HeatmapModel*
   viewport()->setMouseTracking(true);
   heatmap_item_ = scene()->addPixmap(QPixmap());
   heatmap_item_->setZValue(HeatmapLayer);
+  changed_ = scene()->addPath(QPainterPath(), cosmeticPen(QColor(220, 20, 60), 2.5));
+  changed_->setZValue(HighlightLayer);
   connect(plan_, &models::FloorPlanModel::changed, this, &FloorPlanView::rebuildPlan);
   if (heatmap_) connect(heatmap_, &models::HeatmapModel::changed, this, &FloorPlanView::updateHeatmap);
   rebuildPlan();
@@ -98,6 +100,7 @@ FloorPlanView::FloorPlanView(models::FloorPlanModel* plan, models::HeatmapModel*
 void FloorPlanView::rebuildPlan() {
   setHighlight(std::nullopt);
   points_ = nullptr;
+  plan_image_ = nullptr;
   qDeleteAll(plan_items_);
   plan_items_.clear();
   // Top-level items (not a group) so each layer's z-value orders it against the heatmap.
@@ -111,7 +114,9 @@ void FloorPlanView::rebuildPlan() {
     auto* img = new QGraphicsPixmapItem(QPixmap::fromImage(plan_->planImage()));
     img->setTransform(plan_->pixelToSite() * QTransform::fromScale(1, -1));
     img->setTransformationMode(Qt::SmoothTransformation);
+    img->setOpacity(plan_opacity_);
     add(img, PlanLayer);
+    plan_image_ = img;
   }
   // Unsurveyed cells: a light fill and a slash, as in the paper's Figure 7.
   QPainterPath slashes, cells;
@@ -168,7 +173,10 @@ void FloorPlanView::updateHeatmap() {
     if (points_) points_->setVisible(false);  // the page's own layer draws the cells
     return;
   }
-  if (points_) points_->setVisible(heatmap_->mode() == models::HeatmapModel::Mode::Interpolated);
+  if (points_) points_->setVisible(points_visible_);
+  QPainterPath changedCells;
+  for (const QRectF& c : heatmap_->changedCells()) changedCells.addRect(flipped(c));
+  changed_->setPath(changedCells);
   heatmap_item_->setPixmap(QPixmap::fromImage(heatmap_->image()));
   const QRectF r = heatmap_->siteRect();
   const QImage& img = heatmap_->image();
@@ -183,7 +191,22 @@ void FloorPlanView::updateHeatmap() {
   heatmap_item_->setTransformationMode(heatmap_->mode() == models::HeatmapModel::Mode::Cells
                                            ? Qt::FastTransformation
                                            : Qt::SmoothTransformation);
-  heatmap_item_->setOpacity(plan_->hasPlanImage() ? 0.75 : 1.0);
+  heatmap_item_->setOpacity(map_opacity_ >= 0.0 ? map_opacity_ : (plan_->hasPlanImage() ? 0.75 : 1.0));
+}
+
+void FloorPlanView::setPlanOpacity(double opacity) {
+  plan_opacity_ = std::clamp(opacity, 0.0, 1.0);
+  if (plan_image_) plan_image_->setOpacity(plan_opacity_);
+}
+
+void FloorPlanView::setMapOpacity(double opacity) {
+  map_opacity_ = std::clamp(opacity, 0.0, 1.0);
+  heatmap_item_->setOpacity(map_opacity_);
+}
+
+void FloorPlanView::setPointsVisible(bool on) {
+  points_visible_ = on;
+  if (points_ && heatmap_) points_->setVisible(on);
 }
 
 void FloorPlanView::setHighlight(const std::optional<QPointF>& site) {

@@ -42,6 +42,13 @@ class FloorPlanView : public QGraphicsView {
   // Marks one position (a selected fingerprint) and scrolls it into view; nullopt clears it.
   void setHighlight(const std::optional<QPointF>& site);
   double pixelsPerMetre() const;
+  // Display settings a surveyor changes while working: how much of the plan image shows through,
+  // how opaque the field map is, and whether the measured positions are marked.
+  void setPlanOpacity(double opacity);
+  void setMapOpacity(double opacity);
+  void setPointsVisible(bool on);
+  bool pointsVisible() const { return points_visible_; }
+  double mapOpacity() const { return map_opacity_; }
 
  public slots:
   void fitSite();  // shows the whole site; the view keeps fitting on resize until the user zooms
@@ -69,6 +76,11 @@ class FloorPlanView : public QGraphicsView {
   QGraphicsPixmapItem* heatmap_item_ = nullptr;
   QGraphicsPathItem* points_ = nullptr;  // fingerprint positions, owned by plan_items_
   QGraphicsEllipseItem* highlight_ = nullptr;
+  QGraphicsPixmapItem* plan_image_ = nullptr;   // owned by plan_items_
+  QGraphicsPathItem* changed_ = nullptr;        // difference map: cells above the threshold
+  double plan_opacity_ = 1.0;
+  double map_opacity_ = -1.0;                   // < 0: the default (0.75 over a plan image)
+  bool points_visible_ = true;
   bool auto_fit_ = true;
   std::optional<QPoint> press_;  // where a left button went down, to tell a click from a pan
 };

@@ -20,6 +20,7 @@
 #include "floor_plan_page.h"
 #include "localize_page.h"
 #include "slam_page.h"
+#include "statistics_page.h"
 #include "project_model.h"
 #include "sensor_page.h"
 #include "source_manager.h"
@@ -70,6 +71,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   addPage(new SurveyPage(project_, sources_, this), tr("Survey"));
   evaluation_ = new EvaluationPage(project_, this);
   addPage(evaluation_, tr("Evaluation"));
+  addPage(new StatisticsPage(project_, this), tr("Statistics"));
   localize_ = new LocalizePage(project_, this);
   addPage(localize_, tr("Localize"));
   addPage(new SlamPage(project_, sources_, this), tr("SLAM"));

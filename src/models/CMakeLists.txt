@@ -12,6 +12,9 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  plan_commands.cpp
+  plan_editor.cpp
+  site_statistics_model.cpp
   undo_commands.cpp
   capture_session.cpp
   survey_model.cpp
@@ -24,6 +27,14 @@ add_library(lodestone_models STATIC
   slam_model.cpp
 )
 target_include_directories(lodestone_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# Floor plans from PDF pages need Qt PDF (Debian: qt6-pdf-dev); without it the import says so.
+find_package(Qt6 QUIET COMPONENTS Pdf)
+if(TARGET Qt6::Pdf)
+  target_link_libraries(lodestone_models PRIVATE Qt6::Pdf)
+  target_compile_definitions(lodestone_models PRIVATE LODESTONE_HAVE_QTPDF=1)
+else()
+  target_compile_definitions(lodestone_models PRIVATE LODESTONE_HAVE_QTPDF=0)
+endif()
 target_link_libraries(lodestone_models
   PUBLIC lodestone_core lodestone_sensors Qt6::Core Qt6::Gui
   PRIVATE lodestone_flags)

@@ -41,6 +41,8 @@ FloorPlanModel::FloorPlanModel(ProjectModel* project, QObject* parent) : QObject
 void FloorPlanModel::rebuild() {
   siteName_.clear();
   planImage_ = QImage();
+  metresPerPixel_ = 0.0;
+  planPixelSize_ = QSize();
   pixelToSite_ = QTransform();
   rooms_.clear();
   obstacles_.clear();
@@ -76,12 +78,14 @@ void FloorPlanModel::rebuild() {
   for (const auto& o : site.obstacles) obstacles_ << toPolygon(o);
 
   const lodestone::FloorPlan& plan = site.plan;
-  if (!plan.image.empty() && plan.scaled()) {
-    planImage_ = QImage::fromData(plan.image.data(), static_cast<int>(plan.image.size()));
-    // x = (u - u0) * m, y = (v0 - v) * m: image rows grow down, site y grows up.
-    const double m = plan.metres_per_pixel;
-    pixelToSite_ = QTransform(m, 0, 0, -m, -plan.origin_u_px * m, plan.origin_v_px * m);
-  }
+  metresPerPixel_ = plan.scaled() ? plan.metres_per_pixel : 0.0;
+  originPixel_ = QPointF(plan.origin_u_px, plan.origin_v_px);
+  planPixelSize_ = QSize(plan.width_px, plan.height_px);
+  gridOrigin_ = QPointF(site.grid_origin.x, site.grid_origin.y);
+  // x = (u - u0) * m, y = (v0 - v) * m: image rows grow down, site y grows up.
+  const double m = plan.scaled() ? plan.metres_per_pixel : kProvisionalMetresPerPixel;
+  pixelToSite_ = QTransform(m, 0, 0, -m, -plan.origin_u_px * m, plan.origin_v_px * m);
+  if (!plan.image.empty()) planImage_ = QImage::fromData(plan.image.data(), static_cast<int>(plan.image.size()));
 
   bounds_ = roomBox.united(fpBox);
   if (hasPlanImage()) bounds_ = bounds_.united(pixelToSite_.mapRect(QRectF(planImage_.rect())));

@@ -28,11 +28,18 @@ class FloorPlanModel : public QObject {
   explicit FloorPlanModel(ProjectModel* project, QObject* parent = nullptr);
 
   QString siteName() const { return siteName_; }
-  // The embedded plan image, or a null image when the site has none or it cannot be placed
-  // (not decodable, or the plan is not scaled yet).
+  // The embedded plan image, or a null image when the site has none or it cannot be decoded. An
+  // unscaled plan is placed at kProvisionalMetresPerPixel so it can be seen and calibrated.
   const QImage& planImage() const { return planImage_; }
   bool hasPlanImage() const { return !planImage_.isNull(); }
   QTransform pixelToSite() const { return pixelToSite_; }   // image pixel (u, v) -> site metres
+  QPointF siteToPixel(const QPointF& site) const { return pixelToSite_.inverted().map(site); }
+  static constexpr double kProvisionalMetresPerPixel = 0.01;
+  bool isScaled() const { return metresPerPixel_ > 0.0; }
+  double metresPerPixel() const { return metresPerPixel_; }  // 0 until the surveyor sets the scale
+  QPointF originPixel() const { return originPixel_; }
+  QSize planPixelSize() const { return planPixelSize_; }     // as stored in the site (0 x 0 if none)
+  QPointF gridOrigin() const { return gridOrigin_; }
   const QList<RoomShape>& rooms() const { return rooms_; }
   const QList<QPolygonF>& obstacles() const { return obstacles_; }
   const QList<QPointF>& fingerprintPositions() const { return fingerprints_; }
@@ -60,6 +67,10 @@ class FloorPlanModel : public QObject {
   QList<QRectF> unsurveyed_;
   QRectF bounds_;
   double cell_ = 1.0;
+  double metresPerPixel_ = 0.0;
+  QPointF originPixel_;
+  QSize planPixelSize_;
+  QPointF gridOrigin_;
 };
 
 }  // namespace lodestone::models

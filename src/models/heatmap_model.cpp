@@ -2,12 +2,14 @@
 // the site or a display setting changes.
 #include "heatmap_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
 
 #include "component_names.h"
 #include "field/colormap.h"
+#include "field/difference_map.h"
 #include "project_model.h"
 #include "survey/project.h"
 
@@ -58,7 +60,20 @@ void HeatmapModel::setResolution(double metresPerPixel) {
   rebuild();
 }
 
+void HeatmapModel::setCompareSite(int siteIndex) {
+  if (siteIndex == compare_) return;
+  compare_ = siteIndex;
+  rebuild();
+}
+
+void HeatmapModel::setChangeThreshold(double ut) {
+  if (!(ut >= 0.0) || !std::isfinite(ut) || ut == threshold_) return;
+  threshold_ = ut;
+  rebuild();
+}
+
 QString HeatmapModel::title() const {
+  if (isDifference_) return tr("\u0394%1 [%2]").arg(componentLabel(component_), fieldUnit());
   return tr("%1 [%2]").arg(componentLabel(component_), fieldUnit());
 }
 
@@ -95,10 +110,18 @@ void HeatmapModel::rebuild() {
   image_ = QImage();
   siteRect_ = QRectF();
   hasData_ = false;
+  isDifference_ = false;
+  changed_.clear();
+  compared_ = 0;
   error_.clear();
   const auto* sd = project_->currentSite();
   if (!sd) {
     error_ = tr("No site is open.");
+    emit changed();
+    return;
+  }
+  if (compare_ >= 0 && compare_ != project_->currentSiteIndex() && project_->site(compare_)) {
+    if (buildDifference()) finishImage();
     emit changed();
     return;
   }
@@ -121,11 +144,44 @@ void HeatmapModel::rebuild() {
     lo_ = fixedLo_;
     hi_ = fixedHi_;
   }
+  finishImage();
+  emit changed();
+}
+
+void HeatmapModel::finishImage() {
   const std::vector<std::uint8_t> rgba = lodestone::colorize(raster_, lo_, hi_, reversed_);
   image_ = QImage(rgba.data(), raster_.width, raster_.height, raster_.width * 4, QImage::Format_RGBA8888).copy();
   const double w = raster_.width * raster_.metres_per_pixel, h = raster_.height * raster_.metres_per_pixel;
   siteRect_ = QRectF(raster_.origin_x, raster_.origin_y, w, h);
-  emit changed();
+}
+
+bool HeatmapModel::buildDifference() {
+  const auto* sd = project_->currentSite();
+  const auto* before = project_->site(compare_);
+  isDifference_ = true;
+  try {
+    const lodestone::DifferenceMap d =
+        lodestone::difference_map(before->fingerprints, sd->fingerprints, sd->site, component_, threshold_);
+    compared_ = static_cast<int>(d.cells.size());
+    if (d.cells.empty()) {
+      error_ = tr("No grid cell was measured in both surveys.");
+      return false;
+    }
+    raster_ = lodestone::difference_raster(d, sd->site, params_);
+    const double half = sd->site.grid_cell_m / 2.0;
+    for (const auto& c : d.cells)
+      if (c.changed) changed_ << QRectF(c.centre.x - half, c.centre.y - half, 2 * half, 2 * half);
+    // Symmetric, so no change is the middle of the ramp; at least +-threshold so sensor noise stays
+    // near the middle colour.
+    const double m = std::max({d.max_abs_delta, threshold_, 0.1});
+    lo_ = -m;
+    hi_ = m;
+    hasData_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    error_ = QString::fromStdString(e.what());
+    return false;
+  }
 }
 
 }  // namespace lodestone::models

@@ -46,6 +46,17 @@ class HeatmapModel : public QObject {
   double resolution() const { return params_.metres_per_pixel; }  // metres per image pixel
   void setResolution(double metresPerPixel);                      // ignored unless > 0
 
+  // Difference map (the paper's Figures 9-10): this site minus another survey of the same place,
+  // per grid cell, on a symmetric range; cells changed by more than the threshold are listed.
+  // -1 (or the current site itself) shows the field instead.
+  int compareSite() const { return compare_; }
+  void setCompareSite(int siteIndex);
+  double changeThreshold() const { return threshold_; }  // uT
+  void setChangeThreshold(double ut);                   // ignored unless >= 0
+  bool isDifference() const { return isDifference_; }
+  const QList<QRectF>& changedCells() const { return changed_; }  // site metres, top() = min y
+  int comparedCellCount() const { return compared_; }
+
   // Outputs, valid after changed().
   const QImage& image() const { return image_; }  // RGBA8888, row 0 at the top (largest y)
   QRectF siteRect() const { return siteRect_; }   // image extent in site metres, top() = min y
@@ -69,6 +80,8 @@ class HeatmapModel : public QObject {
 
  private:
   void rebuild();
+  bool buildDifference();
+  void finishImage();
 
   ProjectModel* project_;
   lodestone::Component component_ = lodestone::Component::F;
@@ -81,6 +94,11 @@ class HeatmapModel : public QObject {
   QImage image_;
   QRectF siteRect_;
   double lo_ = 0.0, hi_ = 1.0;
+  int compare_ = -1;
+  double threshold_ = 2.0;  // uT: four times the sensor noise of Table III
+  bool isDifference_ = false;
+  QList<QRectF> changed_;
+  int compared_ = 0;
   bool hasData_ = false;
   QString error_;
 };

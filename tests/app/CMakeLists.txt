@@ -54,3 +54,14 @@ target_compile_definitions(test_routes_report_pages PRIVATE
 add_test(NAME test_routes_report_pages COMMAND test_routes_report_pages)
 set_tests_properties(test_routes_report_pages PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Floor plan page driven by mouse clicks (issue 5): scale, rooms, obstacles, undo, heatmap
+# pixels against the legend, difference map, export; screenshots of the floor plan pages.
+add_executable(test_floor_plan_page test_floor_plan_page.cpp)
+target_link_libraries(test_floor_plan_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_include_directories(test_floor_plan_page PRIVATE ${PROJECT_SOURCE_DIR}/tests/models)
+target_compile_definitions(test_floor_plan_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_floor_plan_page COMMAND test_floor_plan_page)
+set_tests_properties(test_floor_plan_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)

@@ -20,6 +20,7 @@ lodestone_model_test(test_sample_sources test_sample_sources.cpp)
 lodestone_model_test(test_live_localization_model test_live_localization_model.cpp)
 lodestone_model_test(test_live_localization_behaviour test_live_localization_behaviour.cpp)
 lodestone_model_test(test_source_manager test_source_manager.cpp)
+lodestone_model_test(test_plan_editor test_plan_editor.cpp)
 lodestone_model_test(test_survey_model test_survey_model.cpp)
 target_compile_definitions(test_survey_model PRIVATE
   LODESTONE_RECORDER_HELPER="$<TARGET_FILE:survey_recorder_helper>")  # another process, for the lock

@@ -1,0 +1,48 @@
+// The floor plan's undoable edits, pushed onto ProjectModel::undoStack(): a site-geometry change
+// (plan image, grid, rooms, obstacles) and a re-framing (scale or origin) that moves every
+// positioned thing so it stays on its plan pixel. Each commits through ProjectModel (project file
+// first, then memory); a command whose first redo() fails marks itself obsolete, so a failed edit
+// never enters the undo history.
+#pragma once
+
+#include <QString>
+#include <QUndoCommand>
+
+#include "survey/project.h"
+
+namespace lodestone::models {
+
+class ProjectModel;
+
+// Replaces the site's geometry (everything in lodestone::Site) by `after`; undo restores `before`.
+class SiteEditCommand : public QUndoCommand {
+ public:
+  SiteEditCommand(ProjectModel* project, int site, lodestone::Site before, lodestone::Site after, const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  ProjectModel* project_;
+  int site_;
+  lodestone::Site before_, after_;
+  bool first_ = true;
+};
+
+// Moves the site to a new plan frame (metres per pixel and origin pixel): rooms, obstacles, grid
+// origin and fingerprints keep their plan pixels (core reframe_site). Undo re-frames back.
+class ReframeSiteCommand : public QUndoCommand {
+ public:
+  ReframeSiteCommand(ProjectModel* project, int site, lodestone::FloorPlan before, lodestone::FloorPlan after,
+                     const QString& text);
+  void redo() override;
+  void undo() override;
+
+ private:
+  bool apply(const lodestone::FloorPlan& frame);
+  ProjectModel* project_;
+  int site_;
+  lodestone::FloorPlan before_, after_;
+  bool first_ = true;
+};
+
+}  // namespace lodestone::models
