@@ -5,6 +5,8 @@
 #include <thread>
 
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -227,17 +229,23 @@ class TestSerialSource : public QObject {
     lodestone::ProtocolOptions p;
     p.kind = lodestone::ProtocolKind::MotionCal;
     source.setProtocol(p);
-    int received = 0;
-    connect(&source, &SampleSource::sampleReceived, this, [&] { ++received; });
-    source.start();
     constexpr int kLines = 20000;
+    // A plain event loop: QTest::qWaitFor sleeps 10 ms between rounds and would measure itself.
+    QEventLoop loop;
+    int received = 0;
+    connect(&source, &SampleSource::sampleReceived, this, [&] {
+      if (++received == kLines) loop.quit();
+    });
+    QTimer::singleShot(20000, &loop, &QEventLoop::quit);
+    source.start();
     QByteArray stream;
     for (int i = 0; i < kLines; ++i) stream += rawLine(i);
     QElapsedTimer clock;
     clock.start();
     std::atomic<bool> ok{true};
     std::thread writer([&] { ok = pair.write(stream); });
-    const bool all = QTest::qWaitFor([&] { return received == kLines; }, 20000);
+    loop.exec();
+    const bool all = received == kLines;
     writer.join();
     const double s = static_cast<double>(clock.nsecsElapsed()) * 1e-9;
     QVERIFY(ok);
