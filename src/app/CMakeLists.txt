@@ -10,6 +10,8 @@ add_library(lodestone_gui STATIC
   color_legend.cpp
   evaluation_page.cpp
   error_cdf_chart.cpp
+  routes_page.cpp
+  report_page.cpp
   localize_page.cpp
   localize_page_bars.cpp
   localize_readout.cpp

@@ -19,6 +19,8 @@
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
 #include "localize_page.h"
+#include "report_page.h"
+#include "routes_page.h"
 #include "slam_page.h"
 #include "statistics_page.h"
 #include "project_model.h"
@@ -71,6 +73,8 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   addPage(new SurveyPage(project_, sources_, this), tr("Survey"));
   evaluation_ = new EvaluationPage(project_, this);
   addPage(evaluation_, tr("Evaluation"));
+  addPage(new RoutesPage(project_, this), tr("Routes"));
+  addPage(new ReportPage(project_, this), tr("Report"));
   addPage(new StatisticsPage(project_, this), tr("Statistics"));
   localize_ = new LocalizePage(project_, this);
   addPage(localize_, tr("Localize"));

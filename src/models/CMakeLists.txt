@@ -12,6 +12,8 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  route_model.cpp
+  report_model.cpp
   plan_commands.cpp
   plan_editor.cpp
   site_statistics_model.cpp
@@ -38,3 +40,4 @@ endif()
 target_link_libraries(lodestone_models
   PUBLIC lodestone_core lodestone_sensors Qt6::Core Qt6::Gui
   PRIVATE lodestone_flags)
+target_link_libraries(lodestone_models PUBLIC lodestone_report)  # ReportModel renders through src/report

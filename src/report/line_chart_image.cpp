@@ -61,7 +61,19 @@ QImage render_line_chart(const LineChart& c, QSize size) {
   if (!c.y_max) y1 = std::ceil(y1 / ys) * ys;
 
   const QFontMetricsF fm(font);
-  const double legend_h = c.series.empty() ? 0 : fm.height() * 1.6;
+  // Legend entries side by side, wrapped onto more rows when they do not fit the width.
+  std::vector<QPointF> entry_at;
+  {
+    double lx = fm.height() * 4, row = 0;
+    for (const auto& s : c.series) {
+      const double w = fm.height() * 3.4 + fm.horizontalAdvance(s.name);
+      if (lx + w > size.width() && lx > fm.height() * 4) lx = fm.height() * 4, ++row;
+      entry_at.emplace_back(lx, row);
+      lx += w;
+    }
+  }
+  const double legend_rows = entry_at.empty() ? 0 : entry_at.back().y() + 1;
+  const double legend_h = legend_rows * fm.height() * 1.4 + (entry_at.empty() ? 0 : fm.height() * 0.3);
   const double left = fm.horizontalAdvance(QStringLiteral("-000.0")) + fm.height() * 1.8;
   const QRectF plot(left, fm.height() * 2.2, size.width() - left - fm.height(),
                     size.height() - fm.height() * 2.2 - fm.height() * 3.0 - legend_h);
@@ -121,16 +133,16 @@ QImage render_line_chart(const LineChart& c, QSize size) {
   }
   p.restore();
 
-  // Legend: one row under the x label, entries side by side.
-  double lx = plot.left();
-  const double ly = size.height() - legend_h * 0.8;
-  for (const auto& s : c.series) {
+  // Legend under the x label.
+  for (size_t k = 0; k < c.series.size(); ++k) {
+    const auto& s = c.series[k];
+    const double lx = entry_at[k].x();
+    const double ly = size.height() - legend_h + entry_at[k].y() * fm.height() * 1.4;
     p.setPen(QPen(s.colour, std::max(1.5, unit * 0.18), s.style));
     p.drawLine(QPointF(lx, ly + fm.height() / 2), QPointF(lx + fm.height() * 2, ly + fm.height() / 2));
     p.setPen(Qt::black);
-    const double w = fm.horizontalAdvance(s.name);
-    p.drawText(QRectF(lx + fm.height() * 2.4, ly, w + 4, fm.height()), Qt::AlignLeft | Qt::AlignVCenter, s.name);
-    lx += fm.height() * 3.4 + w;
+    p.drawText(QRectF(lx + fm.height() * 2.4, ly, fm.horizontalAdvance(s.name) + 4, fm.height()), Qt::AlignLeft | Qt::AlignVCenter,
+               s.name);
   }
   p.end();
   return img;

@@ -92,10 +92,13 @@ QString img(QTextDocument& doc, const QString& name, const QImage& image, int wi
   return QStringLiteral("<p><img src='%1' width='%2' height='%3'></p>").arg(url.toString()).arg(width).arg(height);
 }
 
+// The column with the lowest mean error: a hand-held route that turns makes X', Y' record the
+// heading, so three components are not always the best set; the caption names the one drawn.
 const EvaluationResult* best_route_result(const std::array<RouteColumn, 3>& cols) {
-  for (int i = 2; i >= 0; --i)
-    if (cols[static_cast<size_t>(i)].result) return &*cols[static_cast<size_t>(i)].result;
-  return nullptr;
+  const EvaluationResult* best = nullptr;
+  for (const RouteColumn& c : cols)
+    if (c.result && (!best || c.result->summary.mean_m < best->summary.mean_m)) best = &*c.result;
+  return best;
 }
 
 }  // namespace
@@ -162,16 +165,21 @@ QImage profile_figure(const RouteReport& r, Component comp, const QString& capti
 QImage route_map_figure(const SiteData& sd, const RouteReport& r) {
   const EvaluationResult* g = best_route_result(r.table.global);
   if (!g) return {};
-  const EvaluationResult* k = best_route_result(r.table.room_known);
+  const EvaluationResult* k = nullptr;  // the same set with the room known
+  for (const RouteColumn& c : r.table.room_known)
+    if (c.result && c.result->params.model.components == g->params.model.components) k = &*c.result;
+  bool tilt = !sd.fingerprints.empty();
+  for (const Fingerprint& f : sd.fingerprints) tilt = tilt && has_tilt(f.mean);
+  const QString set = set_label(g->params.model.components, tilt);
   RouteOverlay og{g->truth, g->estimates};
   SiteMapOptions o;
   o.route = &og;
-  o.title = tr("%1, %2: room unknown").arg(qs(r.table.walk_name), set_label(g->params.model.components, true));
+  o.title = tr("%1, %2: room unknown").arg(qs(r.table.walk_name), set);
   const QImage left = render_site_map(sd, o);
   if (!k) return left;
   RouteOverlay ok{k->truth, k->estimates};
   o.route = &ok;
-  o.title = tr("room known");
+  o.title = tr("%1: room known").arg(set);
   return side_by_side(left, render_site_map(sd, o));
 }
 
@@ -251,8 +259,8 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
                             .arg(++fig).arg(rsettings)));
       h += img(doc, QStringLiteral("route-map-%1").arg(fig), route_map_figure(sd, r), 620);
       h += QStringLiteral("<p class='cap'>%1</p>")
-               .arg(esc(tr("Figure %1. True route (blue) and estimated route (green) over the F map, the most informative "
-                           "component set computed; left room unknown, right room known; %2.").arg(++fig).arg(rsettings)));
+               .arg(esc(tr("Figure %1. True route (blue) and estimated route (green) over the F map, for the component "
+                           "set with the lowest global mean error (named above the maps); left room unknown, right room known; %2.").arg(++fig).arg(rsettings)));
       const auto corr = [&](Component c) {
         const auto& v = r.profile.correlation[static_cast<size_t>(c)];
         return v ? QString::number(*v, 'f', 2) : QStringLiteral("-");

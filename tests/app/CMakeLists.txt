@@ -65,3 +65,12 @@ target_compile_definitions(test_floor_plan_page PRIVATE
 add_test(NAME test_floor_plan_page COMMAND test_floor_plan_page)
 set_tests_properties(test_floor_plan_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Routes and Report pages (issue 7): Table XI, route overlay, Figure 15, report and its exports.
+add_executable(test_routes_report_pages test_routes_report_pages.cpp)
+target_link_libraries(test_routes_report_pages PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_routes_report_pages PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_routes_report_pages COMMAND test_routes_report_pages)
+set_tests_properties(test_routes_report_pages PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)
