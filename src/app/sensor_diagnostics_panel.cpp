@@ -299,7 +299,8 @@ void SensorDiagnosticsPanel::updateStatic() {
   clearRef_->setEnabled(static_->hasReference());
   const bool ref = static_->hasReference();
   for (int c : {DiagnosticsStaticTestModel::RefMeanCol, DiagnosticsStaticTestModel::RefSdCol,
-                DiagnosticsStaticTestModel::MeanRatioCol, DiagnosticsStaticTestModel::SdRatioCol})
+                DiagnosticsStaticTestModel::MeanRatioCol, DiagnosticsStaticTestModel::SdRatioCol,
+                DiagnosticsStaticTestModel::ShiftCol})
     staticTable_->setColumnHidden(c, !ref);
   reference_->setText(ref ? tr("Reference: %1 (%2 samples). \u0394 columns as the paper's Table V: reference \u00f7 "
                                "this run \u00d7 100 %.")

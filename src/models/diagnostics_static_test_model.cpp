@@ -58,6 +58,12 @@ QVariant DiagnosticsStaticTestModel::data(const QModelIndex& index, int role) co
     return index.column() == ComponentCol ? QVariant(int(Qt::AlignLeft | Qt::AlignVCenter))
                                           : QVariant(int(Qt::AlignRight | Qt::AlignVCenter));
   if (role == Qt::ToolTipRole && index.column() == ComponentCol) return componentDescription(c);
+  if (role == Qt::ToolTipRole && index.column() == ShiftCol) {
+    const diag::ComponentComparison* cmp = comparison_.find(c);
+    if (cmp && std::isfinite(cmp->z))
+      return tr("%1 standard errors: above about 3 the shift is more than sensor noise.").arg(cmp->z, 0, 'f', 1);
+    return {};
+  }
   if (role != Qt::DisplayRole) return {};
   const diag::ComponentSummary* run = has_result_ && result_[c].valid() ? &result_[c] : nullptr;
   const diag::ComponentSummary* ref = reference_ && (*reference_)[c].valid() ? &(*reference_)[c] : nullptr;
@@ -70,6 +76,7 @@ QVariant DiagnosticsStaticTestModel::data(const QModelIndex& index, int role) co
     case RefSdCol: return ref ? number(ref->sd_ut, 2) : QString();
     case MeanRatioCol: return cmp ? number(cmp->mean_ratio_pct, 2) : QString();
     case SdRatioCol: return cmp ? number(cmp->sd_ratio_pct, 2) : QString();
+    case ShiftCol: return cmp ? number(cmp->mean_diff_ut, 2) : QString();
     default: return {};
   }
 }
@@ -88,6 +95,7 @@ QVariant DiagnosticsStaticTestModel::headerData(int section, Qt::Orientation o, 
     case RefSdCol: return tr("Ref. \u03c3 (%1)").arg(u);
     case MeanRatioCol: return tr("\u0394\u03bc (%)");
     case SdRatioCol: return tr("\u0394\u03c3 (%)");
+    case ShiftCol: return tr("Shift (%1)").arg(u);
     default: return {};
   }
 }

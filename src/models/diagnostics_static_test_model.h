@@ -22,7 +22,9 @@ class DiagnosticsStaticTestModel : public QAbstractTableModel {
   Q_OBJECT
 
  public:
-  enum Column { ComponentCol, MeanCol, SdCol, RefMeanCol, RefSdCol, MeanRatioCol, SdRatioCol, ColumnCount };
+  // ShiftCol: this run's mean minus the reference's, in uT; it stays meaningful where a mean near zero
+  // makes Table V's ratio explode (the paper's Y': 1.21 against 0.93 uT is "130 %").
+  enum Column { ComponentCol, MeanCol, SdCol, RefMeanCol, RefSdCol, MeanRatioCol, SdRatioCol, ShiftCol, ColumnCount };
 
   explicit DiagnosticsStaticTestModel(SourceManager* sources, QObject* parent = nullptr);
 

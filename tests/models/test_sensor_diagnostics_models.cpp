@@ -107,6 +107,9 @@ class TestSensorDiagnosticsModels : public QObject {
     QCOMPARE(cell(model, 0, DiagnosticsStaticTestModel::MeanRatioCol), 96.15);  // 1 / 1.04
     QCOMPARE(cell(model, 0, DiagnosticsStaticTestModel::SdRatioCol), 96.15);
     QCOMPARE(cell(model, 1, DiagnosticsStaticTestModel::MeanRatioCol), 100.0);
+    QCOMPARE(cell(model, 0, DiagnosticsStaticTestModel::ShiftCol), 0.1);  // 2.6 - 2.5 uT
+    QVERIFY(model.index(0, DiagnosticsStaticTestModel::ShiftCol).data(Qt::ToolTipRole).toString().contains(
+        QStringLiteral("standard errors")));
     QVERIFY(model.index(1, DiagnosticsStaticTestModel::SdRatioCol).data().toString() != QStringLiteral("100.00"));
 
     // The saved run A, loaded back as the reference, gives the same comparison.
