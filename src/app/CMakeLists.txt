@@ -2,6 +2,9 @@
 # offscreen tests in tests/app build the very same widgets; the executable is only main.cpp.
 add_library(lodestone_gui STATIC
   main_window.cpp
+  calibration_page.cpp
+  calibration_projection_view.cpp
+  calibration_indicators.cpp
   floor_plan_page.cpp
   floor_plan_view.cpp
   floor_plan_tools.cpp

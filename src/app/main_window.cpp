@@ -16,6 +16,7 @@
 #include <QStatusBar>
 #include <QToolBar>
 
+#include "calibration_page.h"
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
 #include "localize_page.h"
@@ -69,6 +70,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
 
   floorPlan_ = new FloorPlanPage(project_, this);
   addPage(new SensorPage(sources_, this), tr("Sensor"));
+  addPage(new CalibrationPage(project_, sources_, this), tr("Calibration"));
   addPage(floorPlan_, tr("Floor plan"));
   addPage(new SurveyPage(project_, sources_, this), tr("Survey"));
   evaluation_ = new EvaluationPage(project_, this);

@@ -12,6 +12,10 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
+  calibration_store.cpp
+  calibration_plots.cpp
+  calibration_uploader.cpp
+  calibration_wizard.cpp
   route_model.cpp
   report_model.cpp
   plan_commands.cpp

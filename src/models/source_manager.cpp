@@ -5,6 +5,9 @@
 
 #include <QDateTime>
 
+#include "calibration/calibration_error.h"
+#include "calibration/calibration_record.h"
+
 namespace lodestone::models {
 
 namespace {
@@ -36,6 +39,7 @@ void SourceManager::setSource(std::unique_ptr<sensors::SampleSource> source) {
     connect(source_.get(), &sensors::SampleSource::stateChanged, this, &SourceManager::stateChanged);
     connect(source_.get(), &sensors::SampleSource::errorOccurred, this, &SourceManager::errorOccurred);
   }
+  reloadCalibration();
   emit sourceChanged(source_.get());
   emit stateChanged(state());
 }
@@ -58,7 +62,32 @@ double SourceManager::now() const {
   return static_cast<double>(QDateTime::currentMSecsSinceEpoch() - epoch_ms_) / 1000.0;
 }
 
-void SourceManager::onSample(const lodestone::RawSample& sample) {
+void SourceManager::reloadCalibration() {
+  setCalibration(lookup_ && source_ ? lookup_(sourceId()) : std::nullopt);
+}
+
+void SourceManager::setCalibration(std::optional<lodestone::CalibrationRecord> record) {
+  if (record) {
+    try {
+      calibration_ = lodestone::record_calibration(*record);
+    } catch (const lodestone::CalibrationError& e) {
+      record.reset();
+      emit errorOccurred(tr("The stored calibration of %1 cannot be used: %2").arg(sourceId(), QString::fromStdString(e.what())));
+    }
+  }
+  record_ = std::move(record);
+  if (!record_) calibration_ = lodestone::Calibration{};
+  emit calibrationChanged();
+}
+
+bool SourceManager::headingUsesSoftIron() const {
+  return record_ && lodestone::heading_correction(*record_) == lodestone::Correction::HeadingOnly;
+}
+
+void SourceManager::onSample(const lodestone::RawSample& raw) {
+  emit rawSampleReceived(raw);
+  const lodestone::RawSample sample =
+      record_ ? lodestone::apply_calibration(calibration_, raw, lodestone::Correction::HardIron) : raw;
   const double t = now();
   ++received_;
   last_ = sample;
@@ -67,6 +96,8 @@ void SourceManager::onSample(const lodestone::RawSample& sample) {
   arrivals_.push_back(t);
   while (!arrivals_.empty() && arrivals_.front() < t - kRateWindowS) arrivals_.pop_front();
   emit sampleReceived(sample);
+  emit headingSampleReceived(
+      headingUsesSoftIron() ? lodestone::apply_calibration(calibration_, raw, lodestone::Correction::HeadingOnly) : sample);
 }
 
 double SourceManager::rateHz() const {

@@ -74,3 +74,12 @@ target_compile_definitions(test_routes_report_pages PRIVATE
 add_test(NAME test_routes_report_pages COMMAND test_routes_report_pages)
 set_tests_properties(test_routes_report_pages PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
                      LABELS Widget TIMEOUT 120)
+
+# The Calibration page driven through its buttons by a replayed rotation (issue 4), with screenshots.
+add_executable(test_calibration_page test_calibration_page.cpp)
+target_link_libraries(test_calibration_page PRIVATE lodestone_gui Qt6::Test lodestone_flags)
+target_compile_definitions(test_calibration_page PRIVATE
+  LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots")
+add_test(NAME test_calibration_page COMMAND test_calibration_page)
+set_tests_properties(test_calibration_page PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen"
+                     LABELS Widget TIMEOUT 120)
