@@ -99,15 +99,22 @@ void InterferenceTest::monitor(const RawSample& sample, const Vec3& smoothed, do
 
   if (r.phase == InterferencePhase::Clear) {
     if (dev >= p.threshold_ut) {
-      if (run_++ == 0) run_start_t_ = sample.t;
+      // The confirming readings belong to the event: their peak counts too.
+      if (run_++ == 0 || dev > run_peak_.peak_deviation_ut) {
+        if (run_ == 1) run_start_t_ = sample.t;
+        run_peak_.peak_deviation_ut = dev;
+        run_peak_.peak_t = sample.t;
+        run_peak_.peak_delta_ut = delta;
+        run_peak_.peak_delta_f_ut = delta_f;
+      }
     } else {
       run_ = 0;
     }
     if (run_ >= p.confirm_samples) {
-      InterferenceEvent e;
+      InterferenceEvent e = run_peak_;
       e.start_t = run_start_t_;
       e.end_t = sample.t;
-      e.peak_deviation_ut = -1.0;
+      e.open = true;
       r.events.push_back(e);
       r.phase = InterferencePhase::Interfered;
       run_ = 0;

@@ -90,6 +90,7 @@ class InterferenceTest {
   double baseline_f_ = 0.0;
   std::size_t run_ = 0;        // consecutive readings on the other side of the entry/exit level
   double run_start_t_ = 0.0;
+  InterferenceEvent run_peak_;  // the peak of the readings confirming an event
 };
 
 // Table VI's "interference range": an object approaching at a constant speed reaches the sensor

@@ -126,6 +126,23 @@ TEST(InterferenceTest, TotalIntensityIgnoresARotationOfTheField) {
   EXPECT_NEAR(vector.report().events[0].start_t, 1.0, 1e-9);  // first of the two confirming readings
 }
 
+TEST(InterferenceTest, ThePeakCountsTheConfirmingReadings) {
+  InterferenceParams p;
+  p.baseline_samples = 5;
+  p.smoothing_samples = 1;
+  p.confirm_samples = 3;
+  InterferenceTest test(p);
+  double t = 0;
+  for (int i = 0; i < 5; ++i) test.add(at(t += 1, kEarth));
+  for (double d : {9.0, 4.0, 3.0, 2.5}) test.add(at(t += 1, kEarth + Vec3(d, 0, 0)));  // a spike, then fading
+  ASSERT_EQ(test.report().events.size(), 1u);
+  const InterferenceEvent& e = test.report().events.front();
+  EXPECT_DOUBLE_EQ(e.start_t, 6.0);
+  EXPECT_DOUBLE_EQ(e.peak_deviation_ut, 9.0);
+  EXPECT_DOUBLE_EQ(e.peak_t, 6.0);
+  EXPECT_DOUBLE_EQ(e.peak_delta_ut.x(), 9.0);
+}
+
 TEST(InterferenceTest, ResetTakesANewBaselineAndNonFiniteIsSkipped) {
   InterferenceParams p;
   p.baseline_samples = 5;
