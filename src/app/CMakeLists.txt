@@ -19,13 +19,13 @@ add_library(lodestone_gui STATIC
   localize_page_bars.cpp
   localize_readout.cpp
   posterior_layer.cpp
-  survey_page.cpp
-  survey_page_boxes.cpp
-  survey_cell_layer.cpp
   sensor_page.cpp
   sensor_connect_panel.cpp
   sensor_live_view.cpp
   sensor_diagnostics_panel.cpp
+  survey_page.cpp
+  survey_page_boxes.cpp
+  survey_cell_layer.cpp
   slam_page.cpp
   slam_map_view.cpp
   slam_match_charts.cpp

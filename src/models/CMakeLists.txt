@@ -12,23 +12,23 @@ add_library(lodestone_models STATIC
   posterior_image.cpp
   live_localization_model.cpp
   source_manager.cpp
-  calibration_store.cpp
-  calibration_plots.cpp
-  calibration_uploader.cpp
-  calibration_wizard.cpp
   route_model.cpp
   report_model.cpp
   plan_commands.cpp
   plan_editor.cpp
   site_statistics_model.cpp
-  undo_commands.cpp
-  capture_session.cpp
-  survey_model.cpp
-  survey_walk_model.cpp
+  calibration_store.cpp
+  calibration_plots.cpp
+  calibration_uploader.cpp
+  calibration_wizard.cpp
   sensor_monitor_model.cpp
   sensor_statistics_model.cpp
   diagnostics_static_test_model.cpp
   diagnostics_interference_model.cpp
+  undo_commands.cpp
+  capture_session.cpp
+  survey_model.cpp
+  survey_walk_model.cpp
   slam_input.cpp
   slam_model.cpp
 )
