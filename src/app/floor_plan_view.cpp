@@ -120,7 +120,7 @@ void FloorPlanView::rebuildPlan() {
   }
   // Unsurveyed cells: a light fill and a slash, as in the paper's Figure 7.
   QPainterPath slashes, cells;
-  for (const QRectF& c : plan_->unsurveyedCells()) {
+  for (const QRectF& c : slashes_visible_ ? plan_->unsurveyedCells() : QList<QRectF>{}) {
     const QRectF r = flipped(c);
     cells.addRect(r);
     slashes.moveTo(r.bottomLeft());
@@ -207,6 +207,12 @@ void FloorPlanView::setMapOpacity(double opacity) {
 void FloorPlanView::setPointsVisible(bool on) {
   points_visible_ = on;
   if (points_ && heatmap_) points_->setVisible(on);
+}
+
+void FloorPlanView::setUnsurveyedSlashesVisible(bool on) {
+  if (on == slashes_visible_) return;
+  slashes_visible_ = on;
+  rebuildPlan();
 }
 
 void FloorPlanView::setHighlight(const std::optional<QPointF>& site) {

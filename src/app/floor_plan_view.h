@@ -48,6 +48,9 @@ class FloorPlanView : public QGraphicsView {
   void setMapOpacity(double opacity);
   void setPointsVisible(bool on);
   bool pointsVisible() const { return points_visible_; }
+  // The Figure 7 slashes over grid cells with no fingerprint. The Survey page turns them off: there
+  // an empty cell is work to do, drawn by its own cell layer, not a place that was left out.
+  void setUnsurveyedSlashesVisible(bool on);
   double mapOpacity() const { return map_opacity_; }
 
  public slots:
@@ -81,6 +84,7 @@ class FloorPlanView : public QGraphicsView {
   double plan_opacity_ = 1.0;
   double map_opacity_ = -1.0;                   // < 0: the default (0.75 over a plan image)
   bool points_visible_ = true;
+  bool slashes_visible_ = true;
   bool auto_fit_ = true;
   std::optional<QPoint> press_;  // where a left button went down, to tell a click from a pan
 };

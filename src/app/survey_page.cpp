@@ -46,6 +46,7 @@ SurveyPage::SurveyPage(models::ProjectModel* project, models::SourceManager* sou
   setObjectName(QStringLiteral("surveyPage"));
   view_ = new FloorPlanView(plan_, heatmap_, this);
   view_->setObjectName(QStringLiteral("surveyView"));
+  view_->setUnsurveyedSlashesVisible(false);
   layer_ = new SurveyCellLayer(survey_);
   view_->scene()->addItem(layer_);
   legend_ = new ColorLegend(this);

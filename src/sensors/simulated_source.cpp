@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QPointer>
+
 namespace lodestone::sensors {
 
 SimulatedSource::SimulatedSource(const SimulationParams& params, QObject* parent)
     : SampleSource(parent), params_(params), field_(params.field_seed), rng_(params.noise_seed) {
   timer_.setTimerType(Qt::PreciseTimer);
-  connect(&timer_, &QTimer::timeout, this, &SimulatedSource::tick);
+  connect(&timer_, &QTimer::timeout, this, &SimulatedSource::catchUp);
   setRate(params.rate_hz);
 }
 
@@ -23,8 +25,24 @@ void SimulatedSource::start() {
     return;
   }
   setState(State::Connecting);
+  clock_.start();
+  timer_ticks_ = 0;
   timer_.start();
   setState(State::Streaming);
+}
+
+void SimulatedSource::catchUp() {
+  const double elapsed_s = static_cast<double>(clock_.nsecsElapsed()) * 1e-9;
+  // Half a period of slack: a timer firing a little early or late still owes exactly one sample.
+  const auto due = static_cast<quint64>(elapsed_s * params_.rate_hz + 0.5);
+  // After a long stall (a debugger, a suspended laptop) at most one second is replayed.
+  const auto cap = static_cast<quint64>(std::max(1.0, params_.rate_hz));
+  if (due > timer_ticks_ + cap) timer_ticks_ = due - cap;
+  const QPointer<SimulatedSource> alive(this);  // a listener may stop or delete the source
+  while (alive && timer_ticks_ < due && state() == State::Streaming) {
+    ++timer_ticks_;
+    tick();
+  }
 }
 
 void SimulatedSource::stop() {
@@ -51,6 +69,11 @@ void SimulatedSource::setPath(std::vector<Point2> waypoints, double speed_m_s) {
 
 void SimulatedSource::setRate(double hz) {
   params_.rate_hz = hz;
+  // A new rate counts from now, so catchUp() does not owe samples at the new rate for the past.
+  if (clock_.isValid()) {
+    clock_.start();
+    timer_ticks_ = 0;
+  }
   if (hz > 0.0) timer_.setInterval(std::max(1, static_cast<int>(std::lround(1000.0 / hz))));
 }
 

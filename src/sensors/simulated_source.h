@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include <QElapsedTimer>
 #include <QTimer>
 
 #include "sample_source.h"
@@ -58,12 +59,17 @@ class SimulatedSource : public SampleSource {
 
  private:
   void advance(double dt);
+  // Timer slot: emits every sample the wall clock says is due since start(), as a real device's
+  // buffer would deliver them after a stall, so a late timer never lowers the rate silently.
+  void catchUp();
 
   SimulationParams params_;
   lodestone::DemoField field_;
   std::mt19937_64 rng_;
   std::normal_distribution<double> unit_{0.0, 1.0};
   QTimer timer_;
+  QElapsedTimer clock_;     // since start(), for catchUp()
+  quint64 timer_ticks_ = 0; // samples catchUp() emitted since start()
   lodestone::Point2 position_;
   double heading_ = 1.5707963267948966;
   double t_ = 0.0;

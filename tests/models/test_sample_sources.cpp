@@ -5,6 +5,7 @@
 
 #include <QElapsedTimer>
 #include <QSignalSpy>
+#include <QThread>
 #include <QtTest>
 
 #include "demo_fixture.h"
@@ -108,6 +109,24 @@ class TestSampleSources : public QObject {
     QCOMPARE(states.count(), 3);  // Connecting, Streaming, Disconnected
     QVERIFY(QMetaType::fromName("lodestone::RawSample").isValid());
     QVERIFY(QVariant::fromValue(RawSample{}).isValid());
+  }
+
+  void simulatorCatchesUpAfterAStall() {
+    // A busy GUI thread must not lower the simulated rate: the owed samples arrive in a burst.
+    lodestone::sensors::SimulationParams p;
+    p.rate_hz = 200.0;
+    SimulatedSource sim(p);
+    QSignalSpy spy(&sim, &SampleSource::sampleReceived);
+    QElapsedTimer clock;
+    clock.start();
+    sim.start();
+    QTest::qWait(200);
+    QThread::msleep(300);  // the event loop is blocked: no timer fires
+    QTest::qWait(500);
+    sim.stop();
+    const double expected = static_cast<double>(clock.elapsed()) * 0.2;
+    QVERIFY2(spy.count() > 0.85 * expected && spy.count() <= expected + 2,
+             qPrintable(QStringLiteral("%1 samples in %2 ms").arg(spy.count()).arg(clock.elapsed())));
   }
 
   void replayEmitsTheWalkInOrder() {
