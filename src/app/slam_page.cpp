@@ -2,6 +2,7 @@
 // Figure-19 map view and the Figure-18 charts on the right. Redraws are coalesced to 10 Hz.
 #include "slam_page.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <QComboBox>
@@ -175,8 +176,15 @@ SlamPage::SlamPage(models::ProjectModel* project, models::SourceManager* sources
 
 void SlamPage::buildSources() {
   const int kind = source_->currentData(kKindRole).toInt();
+  const int robotRun = source_->currentData(kIndexRole).toInt();
   source_->clear();
   source_->addItem(tr("Demo robot: 4 laps of the house"), Robot);
+  source_->setItemData(0, -1, kIndexRole);
+  const std::vector<RobotRunOptions> paper = paper_robot_runs();
+  for (std::size_t i = 0; i < paper.size(); ++i) {
+    source_->addItem(tr("Demo robot, paper %1").arg(QString::fromStdString(paper[i].name)), Robot);
+    source_->setItemData(source_->count() - 1, int(i), kIndexRole);
+  }
   if (const SiteData* site = project_ ? project_->currentSite() : nullptr)
     for (std::size_t i = 0; i < site->walks.size(); ++i) {
       source_->addItem(tr("Walk: %1").arg(QString::fromStdString(site->walks[i].name)), SiteWalk);
@@ -185,13 +193,13 @@ void SlamPage::buildSources() {
   source_->addItem(tr("Walk CSV file\u2026"), WalkFile);
   source_->addItem(tr("Live sensor (unavailable)"), Live);
   source_->setItemData(source_->count() - 1, models::SlamModel::liveSourceUnavailableReason(sources_), Qt::ToolTipRole);
-  if (kind == Robot) source_->setCurrentIndex(0);
+  if (kind == Robot) source_->setCurrentIndex(std::max(0, robotRun + 1));
 }
 
 void SlamPage::onSourceActivated(int index) {
   const int kind = source_->itemData(index, kKindRole).toInt();
   if (kind == Robot) {
-    useRobot();
+    useRobot(source_->itemData(index, kIndexRole).toInt());
   } else if (kind == SiteWalk) {
     const int w = source_->itemData(index, kIndexRole).toInt();
     useSiteWalk(w, OdometrySource(odometry_->currentData().toInt()));
@@ -210,12 +218,16 @@ void SlamPage::onOdometryActivated() {
   else if (kind == WalkFile && !walkFile_.isEmpty()) useWalkFile(walkFile_, src);
 }
 
-bool SlamPage::useRobot() {
-  model_->setInput(models::robotRunInput(make_robot_run(DemoField{}, RobotRunOptions{})));
-  source_->setCurrentIndex(0);
+bool SlamPage::useRobot(int run) {
+  const std::vector<RobotRunOptions> paper = paper_robot_runs();
+  const bool isPaper = run >= 0 && run < int(paper.size());
+  const RobotRunOptions options = isPaper ? paper[std::size_t(run)] : RobotRunOptions{};
+  model_->setInput(models::robotRunInput(make_robot_run(DemoField{}, options)));
+  source_->setCurrentIndex(isPaper ? run + 1 : 0);
   odometry_->setEnabled(false);
-  setStatus(tr("Demo robot: 4 laps through the house at 0.5 m/s, 5 Hz; wheel odometry with noise and a gyro that "
-               "over-reads turns by 5 %. Ground truth known."));
+  const QString what = isPaper ? QString::fromStdString(options.name) : tr("4 laps through the house");
+  setStatus(tr("Demo robot: %1 at 0.5 m/s, 5 Hz; wheel odometry with noise and a gyro that "
+               "over-reads turns by 5 %. Ground truth known.").arg(what));
   applySpeed();
   refreshNow();
   return true;

@@ -42,7 +42,8 @@ class SlamPage : public QWidget {
   QLabel* poseCellLabel() const { return poseCells_; }
 
   // Inputs, as the source list offers them. False with the reason in the status line on failure.
-  bool useRobot();
+  // The demo robot: run < 0 is the 4-lap run, 0-3 the paper's four runs (paper_robot_runs()).
+  bool useRobot(int run = -1);
   bool useSiteWalk(int index, lodestone::OdometrySource source);
   bool useWalkFile(const QString& csvPath, std::optional<lodestone::OdometrySource> source = std::nullopt);
   bool exportTo(const QString& dir);

@@ -85,6 +85,22 @@ class TestSlamPage : public QObject {
     QCOMPARE(page.templateChart()->points()->count(), 0);
   }
 
+  void thePapersFourRobotRunsAreOffered() {
+    models::ProjectModel project;
+    project.loadDemo();
+    models::SourceManager sources;
+    app::SlamPage page(&project, &sources);
+    auto* list = page.findChild<QComboBox*>(QStringLiteral("slamSource"));
+    QVERIFY(list);
+    int offered = 0;
+    for (int i = 0; i < list->count(); ++i) offered += list->itemText(i).contains(QStringLiteral("paper Run")) ? 1 : 0;
+    QCOMPARE(offered, 4);
+    QVERIFY(page.useRobot(3));  // the 30 min all-rooms run: 9001 steps at 5 Hz
+    QCOMPARE(page.model()->input().size(), std::size_t(30 * 60 * 5 + 1));
+    QVERIFY(page.statusLabel()->text().contains(QStringLiteral("Run 4")));
+    QCOMPARE(list->currentIndex(), 4);
+  }
+
   void replayedKokSolinWalk() {
     models::ProjectModel project;
     models::SourceManager sources;

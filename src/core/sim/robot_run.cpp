@@ -78,21 +78,33 @@ RobotRun make_robot_run(const DemoField& field, const RobotRunOptions& o) {
   if (!(o.rate_hz > 0) || !(o.speed_m_s > 0) || !(o.turn_rate_rad_s > 0) || !(o.turn_speed_m_s >= 0) || o.laps < 1)
     throw std::invalid_argument("robot run: rate, speeds and laps must be positive");
   const double dt = 1.0 / o.rate_hz;
-  const std::vector<Point2>& route = robot_route();
+  const std::vector<Point2>& route = o.route.empty() ? robot_route() : o.route;
+  if (route.size() < 2) throw std::invalid_argument("robot run: a route needs at least two points");
+  if (!(o.duration_s >= 0)) throw std::invalid_argument("robot run: the duration must not be negative");
 
   // The true motion: for every segment of every lap, turn to face its end, then drive to it.
   Drive drive{dt, {route[0].x, route[0].y, std::atan2(route[1].y - route[0].y, route[1].x - route[0].x)}, {}, {}};
   drive.poses.push_back(drive.pose);
-  for (int lap = 0; lap < o.laps; ++lap)
+  const auto wanted = static_cast<std::size_t>(std::llround(o.duration_s * o.rate_hz)) + 1;
+  auto drive_lap = [&] {
     for (std::size_t i = 0; i < route.size(); ++i) {
       const Point2 target = route[(i + 1) % route.size()];
       drive.turnTowards(target, o.turn_rate_rad_s, o.turn_speed_m_s);
       drive.driveTo(target, o.speed_m_s);
     }
+  };
+  if (o.duration_s > 0) {
+    while (drive.poses.size() < wanted) drive_lap();
+    drive.poses.resize(wanted);  // cut mid-lap at the duration
+    drive.cmds.resize(wanted - 1);
+  } else {
+    for (int lap = 0; lap < o.laps; ++lap) drive_lap();
+  }
   drive.cmds.push_back({});  // the last sample's command (never integrated)
 
   RobotRun run;
-  run.name = "Demo robot, " + std::to_string(o.laps) + " laps, seed " + std::to_string(o.seed);
+  run.name = !o.name.empty() ? o.name
+                             : "Demo robot, " + std::to_string(o.laps) + " laps, seed " + std::to_string(o.seed);
   SeededGaussian gauss(o.seed * 0x9E3779B97F4A7C15ULL + 17);
   for (std::size_t k = 0; k < drive.cmds.size(); ++k) {
     const double t = static_cast<double>(k) * dt;
@@ -122,6 +134,30 @@ RobotRun make_robot_run(const DemoField& field, const RobotRunOptions& o) {
                 o.v_noise_m_s, o.w_noise_rad_s, o.gyro_scale, static_cast<unsigned long long>(o.seed));
   run.odometry.note = note;
   return run;
+}
+
+std::vector<RobotRunOptions> paper_robot_runs(std::uint64_t seed) {
+  // Up and down: out along a stretch of robot_route() and back the same way (its doors are known
+  // to be passable), so the route stays closed for the lap logic.
+  const auto& r = robot_route();
+  auto up_and_down = [&](std::initializer_list<std::size_t> idx) {
+    std::vector<Point2> out;
+    for (std::size_t i : idx) out.push_back(r[i]);
+    for (std::size_t k = out.size() - 1; k-- > 1;) out.push_back(out[k]);
+    return out;
+  };
+  auto run = [&](std::string name, std::vector<Point2> route, double minutes, std::uint64_t s) {
+    RobotRunOptions o;
+    o.seed = s;
+    o.name = std::move(name);
+    o.route = std::move(route);
+    o.duration_s = minutes * 60.0;
+    return o;
+  };
+  return {run("Run 1: living room - dining room - kitchen, up and down, 15 min", up_and_down({0, 1, 2, 3, 4}), 15, seed),
+          run("Run 2: hall - kitchen - bedroom 2, up and down, 15 min", up_and_down({9, 8, 5, 6}), 15, seed + 1),
+          run("Run 3: living room - hall - bedroom 1, up and down, 15 min", up_and_down({0, 12, 11, 10}), 15, seed + 2),
+          run("Run 4: all rooms, 30 min", r, 30, seed + 3)};
 }
 
 }  // namespace lodestone

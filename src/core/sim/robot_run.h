@@ -27,6 +27,11 @@ struct RobotRunOptions {
   double v_noise_m_s = 0.02;
   double w_noise_rad_s = 0.02;
   double gyro_scale = 1.05;
+  // The closed route driven lap after lap (empty: robot_route()), and, when duration_s > 0, how
+  // long to drive: laps are repeated until then and the run is cut there (laps is ignored).
+  std::vector<Point2> route;
+  double duration_s = 0.0;
+  std::string name;  // empty: "Demo robot, N laps, seed S"
 };
 
 struct RobotRun {
@@ -45,9 +50,14 @@ struct RobotRun {
 const std::vector<Point2>& robot_route();
 
 // Drives options.laps laps of robot_route(): at each corner the robot turns towards the next
-// route point (slowly moving on, or in place), then drives straight to it. Sample k's true pose follows from command k-1 exactly as
+// route point (slowly moving on, or in place), then drives straight to it. Sample k's true pose
+// follows from command k-1 exactly as
 // velocity_odometry() integrates it (translate, then turn). Throws std::invalid_argument for
-// non-positive rate, speeds or laps.
+// non-positive rate, speeds or laps, or a route of fewer than two points.
 RobotRun make_robot_run(const DemoField& field, const RobotRunOptions& options = {});
+
+// The paper's four robot runs (Section III-B), in the demo house: three runs up and down between
+// rooms of 15 min each, and one 30 min run visiting all rooms, at 5 Hz, from one seed.
+std::vector<RobotRunOptions> paper_robot_runs(std::uint64_t seed = 1);
 
 }  // namespace lodestone

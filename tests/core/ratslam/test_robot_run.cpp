@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <set>
+#include <stdexcept>
 
 #include "ratslam/ratslam.h"
 #include "sim/robot_run.h"
@@ -79,4 +81,47 @@ TEST(RobotRun, RatSlamBeatsOdometryOnTheDemoRobot) {
   EXPECT_GT(r.loop_closures, 5u);
   EXPECT_GT(r.ate_odometry_m, 0.5);  // the gyro scale error makes real drift
   EXPECT_LT(r.ate_ratslam_m, 0.7 * r.ate_odometry_m);
+}
+
+TEST(RobotRun, ThePapersFourRunsLastTheirDurationInsideTheHouse) {
+  const DemoField field;
+  DemoOptions demo;
+  demo.samples_per_cell = 1;
+  demo.walk_count = 0;
+  const SiteData house = make_demo_house(demo);
+  const std::vector<RobotRunOptions> runs = paper_robot_runs(1);
+  ASSERT_EQ(runs.size(), 4u);
+  const double minutes[] = {15, 15, 15, 30};
+  std::vector<std::set<int>> rooms(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const RobotRun run = make_robot_run(field, runs[i]);
+    for (const Pose2& p : run.truth) rooms[i].insert(house.site.room_at({p.x, p.y}));
+    EXPECT_EQ(run.name, runs[i].name);
+    EXPECT_EQ(run.samples.size(), static_cast<std::size_t>(minutes[i] * 60 * 5) + 1) << run.name;
+    EXPECT_NEAR(run.t.back(), minutes[i] * 60.0, 1e-6);
+    for (std::size_t k = 0; k < run.truth.size(); k += 10)
+      ASSERT_GE(house.site.room_at({run.truth[k].x, run.truth[k].y}), 0) << run.name << " at step " << k;
+  }
+  // Up and down covers only part of the house; the all-rooms run reaches every room.
+  EXPECT_LT(rooms[0].size(), rooms[3].size());
+  EXPECT_GE(rooms[3].size(), 6u);
+}
+
+TEST(RobotRun, RatSlamBeatsOdometryOnThePapersAllRoomsRun) {
+  const DemoField field;
+  const RobotRun run = make_robot_run(field, paper_robot_runs(1)[3]);
+  const RatSlamParams params;
+  RatSlam slam(params, make_magnetic_local_view(params.local_view));
+  run_ratslam(slam, run.t, run.odometry.steps, &run.samples);
+  const RatSlamReport r = make_report(slam, truth_of(run));
+  std::printf("%s (%zu steps): loop closures %zu, ATE odometry %.3f m, RatSLAM %.3f m\n", run.name.c_str(), r.steps,
+              r.loop_closures, r.ate_odometry_m, r.ate_ratslam_m);
+  EXPECT_GT(r.loop_closures, 5u);
+  EXPECT_LT(r.ate_ratslam_m, r.ate_odometry_m);
+}
+
+TEST(RobotRun, RejectsARouteOfOnePoint) {
+  RobotRunOptions o;
+  o.route = {{1.0, 1.0}};
+  EXPECT_THROW(make_robot_run(DemoField{}, o), std::invalid_argument);
 }
