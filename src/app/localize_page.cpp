@@ -25,6 +25,7 @@
 #include "project_model.h"
 #include "replay_source.h"
 #include "simulated_source.h"
+#include "source_manager.h"
 
 namespace lodestone::app {
 
@@ -36,12 +37,13 @@ constexpr int kKindStride = 1000;  // combo data = kind * stride + walk index
 constexpr double kWalkSpeed = 1.0;  // m/s, as the demo walks were recorded
 }  // namespace
 
-LocalizePage::LocalizePage(models::ProjectModel* project, QWidget* parent)
+LocalizePage::LocalizePage(models::ProjectModel* project, models::SourceManager* sensors, QWidget* parent)
     : QWidget(parent),
       project_(project),
       plan_(new models::FloorPlanModel(project, this)),
       model_(new LiveLocalizationModel(project, this)),
-      sim_(new sensors::SimulatedSource({}, this)) {
+      sim_(new sensors::SimulatedSource({}, this)),
+      sensors_(sensors) {
   setObjectName(QStringLiteral("localizePage"));
   view_ = new FloorPlanView(plan_, nullptr, this);
   view_->setObjectName(QStringLiteral("localizeView"));
@@ -102,11 +104,33 @@ LocalizePage::LocalizePage(models::ProjectModel* project, QWidget* parent)
     stop();
     updateSources();
   });
+  if (sensors_) {
+    connect(sensors_, &models::SourceManager::sourceChanged, this, [this] {
+      if (selectedKind() == SourceKind::ActiveSensor) stop();  // the device it listened to is gone
+      updateSensorEntry();
+    });
+    connect(sensors_, &models::SourceManager::stateChanged, this, &LocalizePage::updateState);
+  }
   updateSources();
   syncSettings();
 }
 
-LocalizePage::~LocalizePage() { model_->setSource(nullptr); }
+LocalizePage::~LocalizePage() {
+  disconnect(sensorLink_);
+  model_->setSource(nullptr);
+}
+
+bool LocalizePage::isSimulator() const {
+  const SourceKind kind = selectedKind();
+  return kind == SourceKind::SimulatorWalk || kind == SourceKind::SimulatorStand;
+}
+
+void LocalizePage::updateSensorEntry() {
+  const int i = source_->findData(static_cast<int>(SourceKind::ActiveSensor) * kKindStride);
+  if (i < 0) return;
+  source_->setItemText(i, sensors_->hasSource() ? tr("Active sensor: %1").arg(sensors_->sourceId())
+                                                : tr("Active sensor (connect one on the Sensor page)"));
+}
 
 LocalizePage::SourceKind LocalizePage::selectedKind() const {
   return static_cast<SourceKind>(source_->currentData().toInt() / kKindStride);
@@ -121,7 +145,10 @@ bool LocalizePage::selectSource(SourceKind kind, int walk) {
   return true;
 }
 
-bool LocalizePage::running() const { return active_ && active_->state() == SampleSource::State::Streaming; }
+bool LocalizePage::running() const {
+  if (selectedKind() == SourceKind::ActiveSensor && !sensorLink_) return false;
+  return active_ && active_->state() == SampleSource::State::Streaming;
+}
 
 void LocalizePage::updateSources() {
   const QSignalBlocker block(source_);
@@ -136,6 +163,10 @@ void LocalizePage::updateSources() {
       source_->addItem(tr("Simulator walking \u201c%1\u201d at 1 m/s").arg(name(w)), walk + w);
   source_->addItem(tr("Simulator standing at a clicked point"), static_cast<int>(SourceKind::SimulatorStand) * kKindStride);
   for (int w = 0; w < walks; ++w) source_->addItem(tr("Replay of \u201c%1\u201d").arg(name(w)), replay + w);
+  if (sensors_) {
+    source_->addItem(QString(), static_cast<int>(SourceKind::ActiveSensor) * kKindStride);
+    updateSensorEntry();
+  }
   // The standing simulator starts in the middle of the surveyed area until the user clicks.
   const QRectF b = plan_->bounds();
   standAt_ = b.isEmpty() ? QPointF(0, 0) : b.center();
@@ -145,8 +176,8 @@ void LocalizePage::updateSources() {
 
 void LocalizePage::sourceSelected() {
   const SourceKind kind = selectedKind();
-  const bool sim = kind != SourceKind::Replay;
-  speed_->setEnabled(!sim);
+  const bool sim = isSimulator();
+  speed_->setEnabled(kind == SourceKind::Replay);
   rate_->setEnabled(sim);
   // The simulator never turns the device, so it can truthfully declare its orientation; a replayed
   // walk faced where it went, and a real device is the user's call.
@@ -183,6 +214,22 @@ void LocalizePage::start() {
   const lodestone::SiteData* sd = project_->currentSite();
   const SourceKind kind = selectedKind();
   const auto walk = static_cast<size_t>(selectedWalk());
+  if (kind == SourceKind::ActiveSensor) {
+    if (!sensors_ || !sensors_->hasSource()) {
+      state_->setText(tr("No sensor is connected: connect one on the Sensor page first."));
+      return;
+    }
+    // The model takes SourceManager's samples, which carry the sensor's calibration; it borrows no
+    // source, so no ground truth is claimed for a real device.
+    model_->setSource(nullptr);
+    model_->reset();
+    sensorLink_ = connect(sensors_, &models::SourceManager::sampleReceived, model_,
+                          &LiveLocalizationModel::processSample);
+    active_ = sensors_->source();
+    if (sensors_->state() != SampleSource::State::Streaming) sensors_->start();
+    updateState();
+    return;
+  }
   SampleSource* src = sim_;
   if (kind == SourceKind::Replay) {
     if (!sd || walk >= sd->walks.size()) return;
@@ -213,14 +260,20 @@ void LocalizePage::start() {
 }
 
 void LocalizePage::declareOrientation(bool fixed) {
-  const bool sim = selectedKind() != SourceKind::Replay;
+  const bool sim = isSimulator();
   model_->setOrientationFixed(fixed, sim ? tr("the simulator holds the device level at a fixed heading, facing +y "
                                               "as in the survey")
                                          : tr("you declared the device held level facing +y, as in the survey"));
 }
 
 void LocalizePage::stop() {
-  if (active_) active_->stop();
+  if (sensorLink_) {
+    disconnect(sensorLink_);  // stops localizing; the shared sensor keeps streaming for other pages
+    sensorLink_ = {};
+    active_ = nullptr;
+  } else if (active_) {
+    active_->stop();
+  }
   updateState();
 }
 

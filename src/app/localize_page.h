@@ -21,6 +21,7 @@ namespace lodestone::models {
 class FloorPlanModel;
 class LiveLocalizationModel;
 class ProjectModel;
+class SourceManager;
 }  // namespace lodestone::models
 
 namespace lodestone::sensors {
@@ -39,10 +40,13 @@ class LocalizePage : public QWidget {
   Q_OBJECT
 
  public:
-  enum class SourceKind { SimulatorWalk, SimulatorStand, Replay };
+  // ActiveSensor: whatever the Sensor page connected (serial, Bluetooth, BLE, replay, simulator),
+  // calibrated by SourceManager; the page listens to it and never stops it (other pages share it).
+  enum class SourceKind { SimulatorWalk, SimulatorStand, Replay, ActiveSensor };
   Q_ENUM(SourceKind)
 
-  explicit LocalizePage(models::ProjectModel* project, QWidget* parent = nullptr);
+  explicit LocalizePage(models::ProjectModel* project, models::SourceManager* sensors = nullptr,
+                        QWidget* parent = nullptr);
   ~LocalizePage() override;
 
   models::LiveLocalizationModel* model() const { return model_; }
@@ -71,6 +75,8 @@ class LocalizePage : public QWidget {
   QWidget* buildSourceBar();
   QWidget* buildSettingsBar();
   void updateSources();      // the site's walks -> source list
+  void updateSensorEntry();  // the active sensor's name in the source list
+  bool isSimulator() const;
   void sourceSelected();     // enables speed/rate, declares the orientation
   void syncSettings();       // model -> component reason, room list
   void declareOrientation(bool fixed);  // tells the model, with who vouches for it
@@ -89,6 +95,8 @@ class LocalizePage : public QWidget {
   sensors::SimulatedSource* sim_;
   sensors::ReplaySource* replay_ = nullptr;
   QPointer<sensors::SampleSource> active_;
+  models::SourceManager* sensors_ = nullptr;
+  QMetaObject::Connection sensorLink_;  // SourceManager -> model while the active sensor is used
   QPointF standAt_;
   std::vector<lodestone::Point2> walkPath_;  // the simulated tour, walked again when it ends
   bool autoStart_ = true;

@@ -78,7 +78,7 @@ MainWindow::MainWindow(models::ProjectModel* project, QWidget* parent) : QMainWi
   addPage(new RoutesPage(project_, this), tr("Routes"));
   addPage(new ReportPage(project_, this), tr("Report"));
   addPage(new StatisticsPage(project_, this), tr("Statistics"));
-  localize_ = new LocalizePage(project_, this);
+  localize_ = new LocalizePage(project_, sources_, this);
   addPage(localize_, tr("Localize"));
   addPage(new SlamPage(project_, sources_, this), tr("SLAM"));
   nav_->setCurrentRow(0);

@@ -20,6 +20,7 @@
 #include "project_model.h"
 #include "replay_source.h"
 #include "simulated_source.h"
+#include "source_manager.h"
 
 using namespace lodestone;
 using app::FloorPlanView;
@@ -106,6 +107,39 @@ class TestLocalizePage : public QObject {
     for (int i = 0; i < 20; ++i) page_->simulator()->tick();
     page_->model()->flush();
     QVERIFY(near(page_->layer()->truthMarker()->pos(), FloorPlanView::toScene(QPointF(at.x, at.y))));
+  }
+
+  void activeSensorOfTheSensorPageIsLocalized() {
+    // The device the Sensor page connected (here the simulator standing on a fingerprint) reaches
+    // the model through SourceManager; stopping the page does not stop the shared sensor.
+    models::SourceManager* sensors = window_->sources();
+    QVERIFY(sensors);
+    auto sim = std::make_unique<sensors::SimulatedSource>();
+    auto* device = sim.get();
+    const Fingerprint& fp = project_.currentSite()->fingerprints[40];
+    device->setPosition(fp.position);
+    sensors->setSource(std::move(sim));
+    QVERIFY(page_->selectSource(LocalizePage::SourceKind::ActiveSensor));
+    page_->start();
+    QVERIFY(page_->running());
+    QCOMPARE(sensors->state(), sensors::SampleSource::State::Streaming);
+    device->stop();  // ticks below, by hand
+    page_->model()->reset();
+    RawSample last;
+    QObject::connect(device, &sensors::SampleSource::sampleReceived, this, [&](const RawSample& r) { last = r; });
+    for (int i = 0; i < 25; ++i) device->tick();
+    page_->model()->flush();
+    const models::LiveSnapshot& snap = page_->model()->snapshot();
+    QVERIFY(snap.valid);
+    QCOMPARE(snap.samples, qint64(25));
+    // No calibration is stored for this sensor: the model saw the reading as the device sent it.
+    QVERIFY(std::abs(snap.reading[static_cast<size_t>(Component::F)] - last.mag.norm()) < 1e-9);
+    QVERIFY(!snap.truth.has_value());           // a real device claims no ground truth
+    device->start();
+    page_->stop();
+    QVERIFY(!page_->running());
+    QCOMPARE(sensors->state(), sensors::SampleSource::State::Streaming);
+    sensors->setSource(nullptr);
   }
 
   void replayedWalkIsLocalizedOnThePage() {
