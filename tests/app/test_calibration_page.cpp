@@ -80,7 +80,7 @@ class TestCalibrationPage : public QObject {
     QCOMPARE(wizard->step(), Step::LiveCheck);
     QVERIFY(finished.wait(10000));
     QCOMPARE(wizard->step(), Step::Rotate);
-    QVERIFY(review->isEnabled());
+    QTRY_VERIFY(review->isEnabled());  // the page refreshes on a coalescing timer
     auto* hint = page.findChild<QLabel*>(QStringLiteral("calibrationHint"));
     QCOMPARE(hint->text(), wizard->hint());
     auto* xy = page.findChild<lodestone::app::CalibrationProjectionView*>(QStringLiteral("projection0"));
