@@ -14,6 +14,7 @@
 #include <QTimer>
 
 #include "cli_args.h"
+#include "heatmap_png.h"
 #include "replay_source.h"
 #include "source_uri.h"
 
@@ -24,13 +25,8 @@ namespace {
 std::atomic<bool> g_interrupted{false};
 extern "C" void on_sigint(int) { g_interrupted = true; }
 
-void ensure_application() {
-  if (QCoreApplication::instance()) return;
-  static int argc = 1;
-  static char name[] = "lodestone-cli";
-  static char* argv[] = {name, nullptr};
-  static QCoreApplication app(argc, argv);
-}
+// One application object for the whole CLI (main() destroys it before static destruction).
+void ensure_application() { ensure_gui_application(); }
 
 }  // namespace
 

@@ -16,6 +16,17 @@
 
 namespace lodestone::cli {
 
+namespace {
+// Owned here and destroyed by shutdown_gui_application() before main() returns: as a function
+// static it would die after Qt's own thread storage (the font caches), leaking their glyphs.
+std::unique_ptr<QGuiApplication>& gui_application() {
+  static std::unique_ptr<QGuiApplication> app;
+  return app;
+}
+}  // namespace
+
+void shutdown_gui_application() { gui_application().reset(); }
+
 void ensure_gui_application() {
   if (QGuiApplication::instance()) return;
   if (!std::getenv("QT_QPA_PLATFORM") && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY"))
@@ -23,7 +34,7 @@ void ensure_gui_application() {
   static int argc = 1;
   static char name[] = "lodestone-cli";
   static char* argv[] = {name, nullptr};
-  static std::unique_ptr<QGuiApplication> app = std::make_unique<QGuiApplication>(argc, argv);
+  gui_application() = std::make_unique<QGuiApplication>(argc, argv);
   // QGuiApplication adopts the user's locale for the C library too; the CLI's text and CSV output
   // must keep a decimal point whatever LANG says.
   std::setlocale(LC_NUMERIC, "C");

@@ -26,5 +26,7 @@ void write_heatmap_image(const SiteData& site, const HeatmapOptions& options, co
 // Creates the QGuiApplication that text rendering needs, on the offscreen platform when there is
 // no display. Safe to call more than once.
 void ensure_gui_application();
+// Destroys the application ensure_gui_application() made (main() does, on every return path).
+void shutdown_gui_application();
 
 }  // namespace lodestone::cli

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "heatmap_png.h"
 #include "io/io_error.h"
 #include "verbs.h"
 
@@ -46,6 +47,10 @@ void print_overview(std::ostream& out) {
 
 int main(int argc, char** argv) {
   using namespace lodestone::cli;
+  // Qt's GUI application, if a verb made one, goes before static destruction on every return.
+  struct GuiShutdown {
+    ~GuiShutdown() { shutdown_gui_application(); }
+  } gui_shutdown;
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
     print_overview(std::cout);
