@@ -122,7 +122,8 @@ TEST(StaticComparison, ReproducesTableVDifferences) {
 TEST(StaticComparison, ZeroDenominatorIsNotANumber) {
   const StaticTestResult a = from_table(1, 0.5, 1, 0.5, 1, 0.5, 1.7, 0.5);
   const StaticTestResult b = from_table(0, 0, 1, 0.5, 1, 0.5, 1.7, 0.5);
-  const ComponentComparison* x = compare_static_tests(a, b).find(Component::Xs);
+  const auto comparison = compare_static_tests(a, b);  // find() points into it: keep it alive
+  const ComponentComparison* x = comparison.find(Component::Xs);
   ASSERT_NE(x, nullptr);
   EXPECT_TRUE(std::isnan(x->mean_ratio_pct));
   EXPECT_TRUE(std::isnan(x->sd_ratio_pct));
