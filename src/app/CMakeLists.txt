@@ -2,6 +2,7 @@
 # offscreen tests in tests/app build the very same widgets; the executable is only main.cpp.
 add_library(lodestone_gui STATIC
   main_window.cpp
+  language.cpp
   calibration_page.cpp
   calibration_projection_view.cpp
   calibration_indicators.cpp

@@ -3,6 +3,7 @@
 #include <QCommandLineParser>
 #include <QIcon>
 
+#include "language.h"
 #include "main_window.h"
 #include "project_model.h"
 
@@ -15,10 +16,23 @@ int main(int argc, char** argv) {
   QGuiApplication::setDesktopFileName(QStringLiteral("io.github.lodestone_survey.Lodestone"));
   QApplication::setWindowIcon(QIcon::fromTheme(QStringLiteral("io.github.lodestone_survey.Lodestone")));
 
+  // The language is chosen before any window exists: --language, else the saved choice, else the
+  // system locale. The option is parsed by hand here because the parser's own texts need it first.
+  QString language = lodestone::app::savedLanguage();
+  const QStringList args = QCoreApplication::arguments();
+  for (int i = 1; i < args.size(); ++i) {
+    if (args[i] == QLatin1String("--language") && i + 1 < args.size()) language = args[i + 1];
+    else if (args[i].startsWith(QLatin1String("--language="))) language = args[i].section(QLatin1Char('='), 1);
+  }
+  lodestone::app::installLanguage(&app, language);
+
   QCommandLineParser cli;
   cli.setApplicationDescription(QApplication::translate("main", "Geomagnetic indoor surveying and localization"));
   cli.addHelpOption();
   cli.addVersionOption();
+  cli.addOption(QCommandLineOption(QStringLiteral("language"),
+                                   QApplication::translate("main", "Interface language: en, nl, fr or de (default: the system's)"),
+                                   QStringLiteral("code")));
   cli.addPositionalArgument(QStringLiteral("project"),
                             QApplication::translate("main", "Project file to open (default: the demo site)"));
   cli.process(app);

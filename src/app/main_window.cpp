@@ -2,6 +2,7 @@
 #include "main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
 #include <QFileDialog>
@@ -19,6 +20,7 @@
 #include "calibration_page.h"
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
+#include "language.h"
 #include "localize_page.h"
 #include "report_page.h"
 #include "routes_page.h"
@@ -106,6 +108,26 @@ void MainWindow::buildMenus() {
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), qApp, &QApplication::closeAllWindows);
   quit->setShortcut(QKeySequence::Quit);
+
+  // Settings > Language: saved and applied at the next start (every page builds its texts once).
+  QMenu* settings = menuBar()->addMenu(tr("&Settings"));
+  QMenu* language = settings->addMenu(tr("&Language"));
+  language->setObjectName(QStringLiteral("languageMenu"));
+  auto* group = new QActionGroup(language);
+  const QString saved = savedLanguage();
+  for (const LanguageChoice& choice : languageChoices()) {
+    QAction* a = language->addAction(choice.nativeName);
+    a->setCheckable(true);
+    a->setChecked(choice.code == saved);
+    a->setData(choice.code);
+    group->addAction(a);
+    connect(a, &QAction::triggered, this, [this, choice] {
+      if (choice.code == savedLanguage()) return;
+      saveLanguage(choice.code);
+      QMessageBox::information(this, tr("Language"),
+                               tr("Lodestone will use %1 the next time it starts.").arg(choice.nativeName));
+    });
+  }
 }
 
 void MainWindow::addPage(QWidget* page, const QString& title) {

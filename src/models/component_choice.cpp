@@ -7,7 +7,7 @@
 namespace lodestone::models {
 
 namespace {
-QString tr(const char* s) { return QCoreApplication::translate("lodestone::models::ComponentChoice", s); }
+QString tr(const char* s) { return QCoreApplication::translate("lodestone::models", s); }
 }  // namespace
 
 ComponentDecision chooseComponents(const SourceCapabilities& source, bool databaseHasTilt) {

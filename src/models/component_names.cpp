@@ -17,7 +17,7 @@ QString componentLabel(Component c) {
 }
 
 QString componentDescription(Component c) {
-  auto tr = [](const char* s) { return QCoreApplication::translate("lodestone::models::Components", s); };
+  auto tr = [](const char* s) { return QCoreApplication::translate("lodestone::models", s); };
   switch (c) {
     case Component::F: return tr("total intensity |B|, independent of how the device is held");
     case Component::Xs: return tr("sensor x axis (depends on heading)");

@@ -15,7 +15,7 @@ namespace lodestone::models {
 namespace {
 
 QString tr(const char* s) {
-  return QCoreApplication::translate("SlamInput", s);
+  return QCoreApplication::translate("lodestone::models", s);
 }
 
 // Ground-truth-derived odometry needs truth at every step: keep the span that has it (recordings

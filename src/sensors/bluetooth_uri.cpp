@@ -21,7 +21,7 @@ struct Bad {
   QString message;
 };
 
-QString tr(const char* text) { return QCoreApplication::translate("lodestone::sensors::BluetoothUri", text); }
+QString tr(const char* text) { return QCoreApplication::translate("lodestone::sensors", text); }
 
 // The keys source_uri.cpp reads for a line protocol.
 const QStringList& protocolKeys() {

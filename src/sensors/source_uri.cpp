@@ -23,7 +23,7 @@ struct UriError {
   QString message;
 };
 
-QString tr(const char* text) { return QCoreApplication::translate("lodestone::sensors::SourceUri", text); }
+QString tr(const char* text) { return QCoreApplication::translate("lodestone::sensors", text); }
 
 double number(const QString& key, const QString& value) {
   bool ok = false;

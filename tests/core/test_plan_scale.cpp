@@ -1,5 +1,6 @@
 // Floor-plan scale maths by known answers: two-point scale, the short-reference warnings,
-// re-scaling and moving the origin keep every point on its plan pixel; difference maps and site
+// re-scaling, moving the origin and turning the axis keep every point on its plan pixel; the axis
+// rotation's known answers and round trips; difference maps and site
 // summaries on hand-made surveys.
 #include <gtest/gtest.h>
 
@@ -112,6 +113,106 @@ TEST(PlanScale, MovingTheOriginShiftsEveryPoint) {
 TEST(PlanScale, UnscaledPlansLeavePositionsAlone) {
   FloorPlan unscaled;
   EXPECT_EQ(reframe_point(unscaled, plan_0_02(), {1.5, 2.5}), (Point2{1.5, 2.5}));
+}
+
+TEST(PlanAxis, RotationKnownAnswers) {
+  FloorPlan p = plan_0_02();  // origin (100, 900), 0.02 m/px
+  // Rotation 0 is today's frame, bit for bit: x right, y up.
+  EXPECT_EQ(p.to_site(150, 900), (Point2{1.0, 0.0}));
+  EXPECT_EQ(p.to_site(100, 850), (Point2{0.0, 1.0}));
+  // Rotation 90: the site +x axis points up on screen, +y left.
+  p.rotation_deg = 90;
+  EXPECT_EQ(p.to_site(100, 850), (Point2{1.0, 0.0}));   // 50 px above the origin: x = +1 m
+  EXPECT_EQ(p.to_site(50, 900), (Point2{0.0, 1.0}));    // 50 px left: y = +1 m
+  EXPECT_EQ(p.to_site(150, 900), (Point2{0.0, -1.0}));  // 50 px right: y = -1 m
+  // Rotation 30: one metre along +x is 50 px at 30 degrees above the image's rightward direction.
+  p.rotation_deg = 30;
+  double u = 0, v = 0;
+  p.to_pixel({1.0, 0.0}, u, v);
+  EXPECT_NEAR(u, 100 + 50 * std::sqrt(3.0) / 2, 1e-9);
+  EXPECT_NEAR(v, 900 - 25.0, 1e-9);
+  p.to_pixel({0.0, 1.0}, u, v);  // +y at 120 degrees
+  EXPECT_NEAR(u, 100 - 25.0, 1e-9);
+  EXPECT_NEAR(v, 900 - 50 * std::sqrt(3.0) / 2, 1e-9);
+  // -90 and 270 are the same frame.
+  FloorPlan a = plan_0_02(), b = plan_0_02();
+  a.rotation_deg = -90;
+  b.rotation_deg = 270;
+  EXPECT_EQ(a.to_site(123, 456), b.to_site(123, 456));
+  EXPECT_EQ(a.to_site(150, 900), (Point2{0.0, 1.0}));  // x down on screen, y right
+}
+
+TEST(PlanAxis, ToSiteAndToPixelAreInverses) {
+  for (const double rot : {0.0, 12.5, 90.0, 137.0, 180.0, 233.3, 270.0, 359.9, -45.0}) {
+    FloorPlan p = plan_0_02();
+    p.rotation_deg = rot;
+    for (const Point2 px : {Point2{0, 0}, Point2{100, 900}, Point2{3999.5, 12.25}, Point2{-40, 3100}}) {
+      const Point2 site = p.to_site(px.x, px.y);
+      double u = 0, v = 0;
+      p.to_pixel(site, u, v);
+      EXPECT_NEAR(u, px.x, 1e-9) << rot;
+      EXPECT_NEAR(v, px.y, 1e-9) << rot;
+      EXPECT_NEAR(std::hypot(site.x, site.y), 0.02 * std::hypot(px.x - 100, px.y - 900), 1e-9);  // a rigid turn
+    }
+  }
+}
+
+TEST(PlanAxis, AxisClickGivesTheRotation) {
+  const FloorPlan p = plan_0_02();
+  EXPECT_DOUBLE_EQ(axis_rotation_from(p, {300, 900}), 0.0);     // right of the origin
+  EXPECT_DOUBLE_EQ(axis_rotation_from(p, {100, 700}), 90.0);    // above it
+  EXPECT_DOUBLE_EQ(axis_rotation_from(p, {0, 900}), 180.0);     // left
+  EXPECT_DOUBLE_EQ(axis_rotation_from(p, {100, 1000}), 270.0);  // below: not -90
+  EXPECT_NEAR(axis_rotation_from(p, {200, 800}), 45.0, 1e-12);
+  // The clicked pixel is then on the site's +x axis.
+  const FloorPlan r = with_rotation(p, axis_rotation_from(p, {180, 840}));
+  const Point2 s = r.to_site(180, 840);
+  EXPECT_NEAR(s.y, 0.0, 1e-12);
+  EXPECT_NEAR(s.x, 0.02 * 100, 1e-12);  // a 60-80-100 triangle
+  EXPECT_THROW(axis_rotation_from(p, {100.5, 900.5}), std::invalid_argument);
+  EXPECT_THROW(axis_rotation_from(p, {std::nan(""), 0}), std::invalid_argument);
+  EXPECT_DOUBLE_EQ(with_rotation(p, -90).rotation_deg, 270.0);
+  EXPECT_DOUBLE_EQ(with_rotation(p, 720).rotation_deg, 0.0);
+  EXPECT_THROW(with_rotation(p, INFINITY), std::invalid_argument);
+}
+
+TEST(PlanAxis, RotatingKeepsEveryPointOnItsPlanPixel) {
+  SiteData sd;
+  sd.site.plan = plan_0_02();
+  sd.fingerprints.push_back(fp_at(2, 3, 50));
+  sd.site.rooms.push_back({"Hall", {{0, 0}, {4, 0}, {4, 2}, {0, 2}}});
+  sd.site.obstacles.push_back({{1, 1}, {2, 1}, {2, 2}});
+  Walk w;
+  w.waypoints = {{0.0, {2, 3}}, {1.0, {4, 2}}};
+  w.poses = {{-2, 1}};
+  sd.walks.push_back(w);
+  sd.site.grid_origin = {0.5, -0.5};
+  const SiteData before = sd;
+  const auto pixel = [](const FloorPlan& p, const Point2& q) {
+    double u = 0, v = 0;
+    p.to_pixel(q, u, v);
+    return Point2{u, v};
+  };
+  const auto same_pixel = [&](const Point2& old_pos, const Point2& new_pos) {
+    const Point2 a = pixel(before.site.plan, old_pos), b = pixel(sd.site.plan, new_pos);
+    EXPECT_NEAR(a.x, b.x, 1e-9);
+    EXPECT_NEAR(a.y, b.y, 1e-9);
+  };
+  reframe_site(sd, with_rotation(sd.site.plan, 90));
+  EXPECT_DOUBLE_EQ(sd.site.plan.rotation_deg, 90.0);
+  // Known answer: at 90 degrees the old +y (up) is the new +x, the old +x (right) the new -y.
+  EXPECT_NEAR(sd.fingerprints[0].position.x, 3.0, 1e-12);
+  EXPECT_NEAR(sd.fingerprints[0].position.y, -2.0, 1e-12);
+  same_pixel(before.fingerprints[0].position, sd.fingerprints[0].position);
+  for (size_t k = 0; k < 4; ++k) same_pixel(before.site.rooms[0].outline[k], sd.site.rooms[0].outline[k]);
+  same_pixel(before.site.obstacles[0][2], sd.site.obstacles[0][2]);
+  same_pixel(before.walks[0].waypoints[1].position, sd.walks[0].waypoints[1].position);
+  same_pixel(before.walks[0].poses[0], sd.walks[0].poses[0]);
+  same_pixel(before.site.grid_origin, sd.site.grid_origin);
+  // And back: everything where it was.
+  reframe_site(sd, with_rotation(sd.site.plan, 0));
+  EXPECT_NEAR(sd.fingerprints[0].position.x, 2.0, 1e-12);
+  EXPECT_NEAR(sd.walks[0].waypoints[1].position.y, 2.0, 1e-12);
 }
 
 TEST(DifferenceMap, PairsCellsAndFlagsChangesAboveThreshold) {

@@ -70,6 +70,7 @@ void export_json(std::ostream& out, const SiteData& data) {
       .key("metres_per_pixel").value(s.plan.metres_per_pixel)
       .key("origin_u_px").value(s.plan.origin_u_px)
       .key("origin_v_px").value(s.plan.origin_v_px)
+      .key("rotation_deg").value(s.plan.rotation_deg)  // site +x axis, degrees CCW from image right
       .end_object();
   w.key("geo");
   if (s.geo) {

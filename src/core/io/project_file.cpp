@@ -104,6 +104,7 @@ ProjectFile ProjectFile::open(const fs::path& path) {
   enable_foreign_keys(db);
   check_project_meta(db);  // a newer, foreign or damaged file is refused before anything is written
   enable_wal(db);
+  upgrade_project_schema(db);
   return ProjectFile(std::make_unique<Impl>(path, std::move(lock), std::move(db)));
 }
 
@@ -177,6 +178,7 @@ void ProjectFile::save(const Project& project) {
       write_calibration_details(db, cal_id, c);
     }
   }
+  update_min_reader_version(db);  // also when the project has no sites left
   tx.commit();
 }
 
@@ -199,6 +201,24 @@ void ProjectFile::delete_site(const std::string& site_name) {
   ProjectRowWriter rows(impl_->db);
   SqliteStatement st = impl_->db.prepare("DELETE FROM sites WHERE id = ?1");
   st.bind(1, require_site(rows, impl_->db, site_name)).run();
+  update_min_reader_version(impl_->db);
+  tx.commit();
+}
+
+void ProjectFile::replace_site_frame(const SiteData& moved) {
+  SqliteDb& db = impl_->db;
+  SqliteTransaction tx(db);  // all or nothing: a failure or a crash half-way leaves the old frame
+  ProjectRowWriter rows(db);
+  const std::int64_t site_id = require_site(rows, db, moved.site.name);
+  rows.update_site(site_id, moved.site);
+  for (const Fingerprint& fp : moved.fingerprints)
+    if (fp.id <= 0 || !rows.update_fingerprint_position(site_id, fp.id, fp.position))
+      throw IoError(IoError::Kind::Write, db.label() + ": site '" + moved.site.name +
+                                              "' has no fingerprint with id " + std::to_string(fp.id));
+  for (const Walk& w : moved.walks)
+    if (w.id <= 0 || !rows.update_walk_positions(site_id, w))
+      throw IoError(IoError::Kind::Write, db.label() + ": site '" + moved.site.name + "' has no walk with id " +
+                                              std::to_string(w.id));
   tx.commit();
 }
 

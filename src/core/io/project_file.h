@@ -32,8 +32,9 @@ class ProjectFile {
   // A new, empty project. FailIfExists: IoError Write if `path` exists.
   static ProjectFile create(const std::filesystem::path& path, CreateMode mode = CreateMode::FailIfExists);
   // An existing project. IoError NotFound (missing), NotLodestone (not SQLite, or SQLite without
-  // the Lodestone meta table), NewerVersion (schema > 1), Corrupt (empty, cut off, damaged),
-  // ProjectInUseError (open in another process; handles within one process share the lock).
+  // the Lodestone meta table), NewerVersion (a schema this build cannot read: io/project_schema.h),
+  // Corrupt (empty, cut off, damaged), ProjectInUseError (open in another process; handles within
+  // one process share the lock). An accepted older schema is upgraded in place (one transaction).
   static ProjectFile open(const std::filesystem::path& path);
 
   ProjectFile(ProjectFile&&) noexcept;
@@ -56,6 +57,11 @@ class ProjectFile {
   // fingerprints and walks.
   void update_site(const Site& site);
   void delete_site(const std::string& site_name);  // with its fingerprints and walks
+  // A re-framed site (survey/plan_scale.h reframe_site) in ONE transaction: the site row and its
+  // shapes as update_site(), the position of every fingerprint and the waypoints and poses of
+  // every walk of `moved` (matched by id; values, samples and names untouched). IoError Write,
+  // and the file keeps the old frame entirely, when the site or any of those ids is not there.
+  void replace_site_frame(const SiteData& moved);
 
   // Appends one fingerprint (with its raw samples) to the named site; sets and returns fp.id.
   std::int64_t add_fingerprint(const std::string& site_name, Fingerprint& fp);

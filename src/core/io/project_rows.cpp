@@ -9,6 +9,7 @@
 
 #include "io/json_reader.h"
 #include "io/json_writer.h"
+#include "io/project_schema.h"
 #include "io/sample_blob.h"
 
 namespace lodestone {
@@ -92,7 +93,8 @@ void ProjectRowWriter::update_site(std::int64_t site_id, const Site& site) {
   SqliteStatement st = db_.prepare(
       "UPDATE sites SET name = ?2, plan_image_path = ?3, plan_image = ?4, width_px = ?5, height_px = ?6, "
       "metres_per_pixel = ?7, origin_u_px = ?8, origin_v_px = ?9, geo_lat_deg = ?10, geo_lon_deg = ?11, "
-      "geo_rotation_deg = ?12, grid_cell_m = ?13, grid_origin_x = ?14, grid_origin_y = ?15 WHERE id = ?1");
+      "geo_rotation_deg = ?12, grid_cell_m = ?13, grid_origin_x = ?14, grid_origin_y = ?15, "
+      "plan_rotation_deg = ?16 WHERE id = ?1");
   const FloorPlan& plan = site.plan;
   st.bind(1, site_id).bind(2, site.name).bind(3, plan.image_path);
   if (plan.image.empty()) st.bind_null(4); else st.bind_blob(4, plan.image);
@@ -103,8 +105,10 @@ void ProjectRowWriter::update_site(std::int64_t site_id, const Site& site) {
   } else {
     st.bind_null(10).bind_null(11).bind_null(12);
   }
-  st.bind(13, site.grid_cell_m).bind(14, site.grid_origin.x).bind(15, site.grid_origin.y).run();
+  st.bind(13, site.grid_cell_m).bind(14, site.grid_origin.x).bind(15, site.grid_origin.y)
+      .bind(16, plan.rotation_deg).run();
   write_shapes(site_id, site);
+  update_min_reader_version(db_);
 }
 
 void ProjectRowWriter::write_shapes(std::int64_t site_id, const Site& site) {
@@ -218,8 +222,8 @@ namespace {
 void read_sites(SqliteDb& db, Project& project, std::map<std::int64_t, std::size_t>& index) {
   SqliteStatement st = db.prepare(
       "SELECT id, name, plan_image_path, plan_image, width_px, height_px, metres_per_pixel, origin_u_px, "
-      "origin_v_px, geo_lat_deg, geo_lon_deg, geo_rotation_deg, grid_cell_m, grid_origin_x, grid_origin_y "
-      "FROM sites ORDER BY seq, id");
+      "origin_v_px, geo_lat_deg, geo_lon_deg, geo_rotation_deg, grid_cell_m, grid_origin_x, grid_origin_y, "
+      "plan_rotation_deg FROM sites ORDER BY seq, id");
   while (st.step()) {
     SiteData data;
     Site& s = data.site;
@@ -235,6 +239,7 @@ void read_sites(SqliteDb& db, Project& project, std::map<std::int64_t, std::size
       s.geo = GeoReference{st.column_double(9), st.column_double(10), st.column_double(11)};
     s.grid_cell_m = st.column_double(12);
     s.grid_origin = Point2{st.column_double(13), st.column_double(14)};
+    s.plan.rotation_deg = st.is_null(15) ? 0.0 : st.column_double(15);
     index[st.column_int64(0)] = project.sites.size();
     project.sites.push_back(std::move(data));
   }

@@ -23,6 +23,10 @@ class ProjectRowWriter {
   std::int64_t insert_fingerprint(std::int64_t site_id, std::int64_t seq, const Fingerprint& fp, std::int64_t id);
   bool update_fingerprint(const Fingerprint& fp);  // false when there is no row with fp.id
   std::int64_t insert_walk(std::int64_t site_id, std::int64_t seq, const Walk& walk, std::int64_t id);
+  // Re-framing (io/project_positions.cpp): only the positions change, in place. False when the
+  // row does not exist (or, for a walk, is not in site `site_id`).
+  bool update_fingerprint_position(std::int64_t site_id, std::int64_t id, const Point2& position);
+  bool update_walk_positions(std::int64_t site_id, const Walk& walk);
   // Insert or replace (by id when non-zero).
   std::int64_t put_calibration(std::int64_t seq, const CalibrationRecord& c, std::int64_t id);
   std::int64_t next_seq(const char* table, std::optional<std::int64_t> site_id);

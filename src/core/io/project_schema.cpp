@@ -1,4 +1,5 @@
-// Schema version 1 of the project file and the format checks run when a file is opened.
+// Schema version 2 of the project file, the format checks run when a file is opened and the
+// upgrade of schema-1 files.
 // Layout notes: a site's rooms and obstacles are small JSON point lists (readable with the sqlite3
 // shell); sample streams and per-sample poses are BLOBs (io/sample_blob.h) because walks hold tens
 // of thousands of samples; NULL stands for NaN in every REAL column.
@@ -34,6 +35,7 @@ CREATE TABLE sites (
   metres_per_pixel REAL NOT NULL DEFAULT 0,
   origin_u_px      REAL NOT NULL DEFAULT 0,
   origin_v_px      REAL NOT NULL DEFAULT 0,
+  plan_rotation_deg REAL NOT NULL DEFAULT 0,  -- schema 2: site +x axis, degrees CCW from image right
   geo_lat_deg      REAL,            -- the three geo columns are NULL together: no geo-reference
   geo_lon_deg      REAL,
   geo_rotation_deg REAL,
@@ -111,6 +113,15 @@ CREATE INDEX waypoints_walk ON waypoints(walk_id, seq);
 CREATE INDEX walk_rooms_walk ON walk_rooms(walk_id, first_sample);
 )sql";
 
+// The oldest schema that reads a file without rotated plans exactly as this build does.
+constexpr int kOldestReaderVersion = 1;
+
+bool has_column(SqliteDb& db, const char* table, const char* column) {
+  SqliteStatement st = db.prepare(std::string("SELECT 1 FROM pragma_table_info('") + table + "') WHERE name = ?1");
+  st.bind(1, column);
+  return st.step();
+}
+
 std::uint32_t be32(const unsigned char* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) | std::uint32_t{p[3]};
 }
@@ -126,8 +137,8 @@ void create_project_schema(SqliteDb& db) {
   SqliteStatement put = db.prepare("INSERT INTO meta(key, value) VALUES (?1, ?2)");
   put.bind(1, "application").bind(2, "lodestone").run();
   put.bind(1, "schema_version").bind(2, std::to_string(kProjectSchemaVersion)).run();
-  // A future schema that only adds tables/columns may declare itself readable by version 1.
-  put.bind(1, "min_reader_version").bind(2, std::to_string(kProjectSchemaVersion)).run();
+  // Readable by schema-1 builds until a plan is rotated (update_min_reader_version).
+  put.bind(1, "min_reader_version").bind(2, std::to_string(kOldestReaderVersion)).run();
   put.bind(1, "project_name").bind(2, "").run();
   tx.commit();
 }
@@ -214,6 +225,31 @@ void check_project_meta(SqliteDb& db) {
                       ", this version reads schema " + std::to_string(kProjectSchemaVersion) +
                       "); update Lodestone to open it");
   }
+}
+
+void upgrade_project_schema(SqliteDb& db) {
+  if (has_column(db, "sites", "plan_rotation_deg")) return;  // schema 2 or a newer one that has it
+  SqliteTransaction tx(db);
+  db.exec("ALTER TABLE sites ADD COLUMN plan_rotation_deg REAL NOT NULL DEFAULT 0");
+  // Only ever raised: a newer file readable by this build keeps its own number.
+  SqliteStatement st = db.prepare(
+      "UPDATE meta SET value = ?1 WHERE key = 'schema_version' AND CAST(value AS INTEGER) < ?2");
+  st.bind(1, std::to_string(kProjectSchemaVersion)).bind(2, kProjectSchemaVersion).run();
+  db.exec("INSERT OR IGNORE INTO meta(key, value) VALUES ('min_reader_version', '1')");
+  tx.commit();
+}
+
+void update_min_reader_version(SqliteDb& db) {
+  SqliteStatement rotated = db.prepare("SELECT EXISTS (SELECT 1 FROM sites WHERE plan_rotation_deg <> 0)");
+  rotated.step();
+  const int needed = rotated.column_int64(0) != 0 ? kProjectSchemaVersion : kOldestReaderVersion;
+  // In a file of this schema the value is exactly what the content needs; a newer schema may have
+  // raised it for reasons of its own, so there it is only ever raised.
+  SqliteStatement st = db.prepare(
+      "UPDATE meta SET value = ?1 WHERE key = 'min_reader_version' AND ("
+      "(SELECT CAST(value AS INTEGER) FROM meta WHERE key = 'schema_version') <= ?2 "
+      "OR CAST(value AS INTEGER) < ?3)");
+  st.bind(1, std::to_string(needed)).bind(2, kProjectSchemaVersion).bind(3, needed).run();
 }
 
 }  // namespace lodestone

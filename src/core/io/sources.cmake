@@ -9,6 +9,7 @@ target_sources(lodestone_core PRIVATE
   io/sample_blob.cpp
   io/project_schema.cpp
   io/project_rows.cpp
+  io/project_positions.cpp
   io/project_file.cpp
   io/project_lock.cpp
   io/project_calibrations.cpp

@@ -1,7 +1,8 @@
-// Two-point scale, reference checks and site re-framing in plain geometry (no Qt).
+// Two-point scale, reference checks, axis direction and site re-framing in plain geometry (no Qt).
 #include "survey/plan_scale.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace lodestone {
@@ -54,6 +55,7 @@ void reframe_site(SiteData& sd, const FloorPlan& new_frame) {
   plan.metres_per_pixel = new_frame.metres_per_pixel;
   plan.origin_u_px = new_frame.origin_u_px;
   plan.origin_v_px = new_frame.origin_v_px;
+  plan.rotation_deg = new_frame.rotation_deg;
 }
 
 FloorPlan with_scale(const FloorPlan& plan, double metres_per_pixel) {
@@ -69,6 +71,22 @@ FloorPlan with_origin(const FloorPlan& plan, const PlanPixel& origin) {
   out.origin_u_px = origin.u;
   out.origin_v_px = origin.v;
   return out;
+}
+
+FloorPlan with_rotation(const FloorPlan& plan, double rotation_deg) {
+  if (!std::isfinite(rotation_deg)) throw std::invalid_argument("the axis rotation must be a finite angle");
+  FloorPlan out = plan;
+  double r = std::fmod(rotation_deg, 360.0);
+  if (r < 0) r += 360.0;
+  out.rotation_deg = r == 360.0 ? 0.0 : r;  // fmod of a tiny negative angle can round up to 360
+  return out;
+}
+
+double axis_rotation_from(const FloorPlan& plan, const PlanPixel& along_x) {
+  const double du = along_x.u - plan.origin_u_px, dv = plan.origin_v_px - along_x.v;  // dv: up on screen
+  if (!std::isfinite(du) || !std::isfinite(dv) || std::hypot(du, dv) < 1.0)
+    throw std::invalid_argument("the axis point must be at least one pixel away from the origin");
+  return with_rotation(plan, std::atan2(dv, du) * (180.0 / std::numbers::pi)).rotation_deg;
 }
 
 }  // namespace lodestone

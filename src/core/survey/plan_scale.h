@@ -1,6 +1,7 @@
 // Floor-plan calibration maths: the scale from two clicked pixels and a typed distance, the checks
-// a surveyor needs before trusting it (a short reference magnifies a click error), and re-framing a
-// site when the scale or origin changes so every point stays on the same spot of the plan image.
+// a surveyor needs before trusting it (a short reference magnifies a click error), the axis
+// direction from a click, and re-framing a site when the scale, origin or axis changes so every
+// point stays on the same spot of the plan image.
 #pragma once
 
 #include "survey/project.h"
@@ -41,7 +42,7 @@ ScaleCheck check_scale_reference(const ScaleReference& ref, int plan_width_px);
 // stays on the same plan pixel. Unscaled plans (no pixel mapping yet) leave positions unchanged.
 Point2 reframe_point(const FloorPlan& from, const FloorPlan& to, const Point2& p);
 
-// Moves the site to a new plan frame (scale and/or origin): fingerprints, rooms, obstacles, walk
+// Moves the site to a new plan frame (scale, origin and/or axis rotation): fingerprints, rooms, obstacles, walk
 // waypoints and poses and the grid origin keep their plan pixels; the grid cell size (metres) is
 // kept. The plan image itself is untouched except for the frame fields.
 void reframe_site(SiteData& sd, const FloorPlan& new_frame);
@@ -50,5 +51,13 @@ void reframe_site(SiteData& sd, const FloorPlan& new_frame);
 FloorPlan with_scale(const FloorPlan& plan, double metres_per_pixel);
 // ... with the origin moved to a plan pixel (scale kept).
 FloorPlan with_origin(const FloorPlan& plan, const PlanPixel& origin);
+// ... with the site +x axis at `rotation_deg` (FloorPlan::rotation_deg; normalised to [0, 360)).
+FloorPlan with_rotation(const FloorPlan& plan, double rotation_deg);
+
+// The rotation that puts the site +x axis through `along_x`, a plan pixel the surveyor clicked on
+// the +x side of the origin: its angle counter-clockwise on screen from the image's rightward
+// direction, in [0, 360). Throws std::invalid_argument when the pixel is within one pixel of the
+// origin (no direction) or not finite.
+double axis_rotation_from(const FloorPlan& plan, const PlanPixel& along_x);
 
 }  // namespace lodestone

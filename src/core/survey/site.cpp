@@ -1,15 +1,48 @@
-// Floor-plan pixel/metre conversion and room look-up.
+// Floor-plan pixel/metre conversion (scale, origin, axis rotation) and room look-up.
 #include "survey/site.h"
+
+#include <cmath>
+#include <numbers>
 
 namespace lodestone {
 
+namespace {
+
+// cos and sin of the rotation, exact at multiples of 90 degrees (the common case of a plan drawn
+// sideways), so a quarter turn maps whole pixels to exact metres and back.
+void rotation_cos_sin(double deg, double& c, double& s) {
+  double r = std::fmod(deg, 360.0);
+  if (r < 0) r += 360.0;
+  if (r == 0.0) { c = 1; s = 0; return; }
+  if (r == 90.0) { c = 0; s = 1; return; }
+  if (r == 180.0) { c = -1; s = 0; return; }
+  if (r == 270.0) { c = 0; s = -1; return; }
+  const double rad = r * (std::numbers::pi / 180.0);
+  c = std::cos(rad);
+  s = std::sin(rad);
+}
+
+}  // namespace
+
 Point2 FloorPlan::to_site(double u_px, double v_px) const {
-  return {(u_px - origin_u_px) * metres_per_pixel, (origin_v_px - v_px) * metres_per_pixel};
+  const double du = u_px - origin_u_px, dv = origin_v_px - v_px;
+  if (rotation_deg == 0.0) return {du * metres_per_pixel, dv * metres_per_pixel};
+  double c = 1, s = 0;
+  rotation_cos_sin(rotation_deg, c, s);
+  return {(du * c + dv * s) * metres_per_pixel, (dv * c - du * s) * metres_per_pixel};
 }
 
 void FloorPlan::to_pixel(const Point2& p, double& u_px, double& v_px) const {
-  u_px = origin_u_px + p.x / metres_per_pixel;
-  v_px = origin_v_px - p.y / metres_per_pixel;
+  const double x = p.x / metres_per_pixel, y = p.y / metres_per_pixel;
+  if (rotation_deg == 0.0) {
+    u_px = origin_u_px + x;
+    v_px = origin_v_px - y;
+    return;
+  }
+  double c = 1, s = 0;
+  rotation_cos_sin(rotation_deg, c, s);
+  u_px = origin_u_px + (x * c - y * s);
+  v_px = origin_v_px - (x * s + y * c);
 }
 
 int Site::room_at(const Point2& p) const {

@@ -10,8 +10,12 @@
 
 namespace lodestone {
 
-// How floor-plan pixels map to site metres: x = (u - origin_u) * m_per_px,
-// y = (origin_v - v) * m_per_px (image rows grow downwards, site y grows upwards).
+// How floor-plan pixels map to site metres. With (du, dv) = (u - origin_u_px, origin_v_px - v)
+// (image rows grow downwards, so +dv is up on screen) and r = rotation_deg:
+//   x = (du cos r + dv sin r) * m_per_px,   y = (dv cos r - du sin r) * m_per_px.
+// rotation_deg is the angle of the site +x axis counter-clockwise on screen from the image's
+// rightward direction; site +y is always 90 degrees counter-clockwise from +x. So rotation 0 is
+// x right, y up; rotation 90 is x up, y left (a pixel right of the origin is at site -y).
 struct FloorPlan {
   std::string image_path;             // file the plan was imported from (may be empty)
   std::vector<std::uint8_t> image;    // embedded encoded image (PNG/JPEG bytes), may be empty
@@ -20,8 +24,11 @@ struct FloorPlan {
   double metres_per_pixel = 0.0;      // 0 = not scaled yet
   double origin_u_px = 0.0;           // pixel of the site origin
   double origin_v_px = 0.0;
+  double rotation_deg = 0.0;          // site +x axis, counter-clockwise on screen from image right
 
   bool scaled() const { return metres_per_pixel > 0.0; }
+  // Exact inverses of each other (to rounding); rotation 0 gives bit-identical results to the
+  // unrotated formulas above.
   Point2 to_site(double u_px, double v_px) const;
   void to_pixel(const Point2& p, double& u_px, double& v_px) const;
 };

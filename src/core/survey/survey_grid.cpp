@@ -24,7 +24,10 @@ Bounds survey_extent(const SiteData& sd) {
   if (b.valid) return b;
   const FloorPlan& plan = sd.site.plan;
   if (plan.scaled() && plan.width_px > 0 && plan.height_px > 0) {
+    // All four corners: with a rotated axis the plan is not axis-aligned in site metres.
     b.extend(plan.to_site(0.0, 0.0));
+    b.extend(plan.to_site(plan.width_px, 0.0));
+    b.extend(plan.to_site(0.0, plan.height_px));
     b.extend(plan.to_site(plan.width_px, plan.height_px));
     return b;
   }
