@@ -2,6 +2,7 @@
 # talk to these models; the models own or borrow the core objects and emit the change signals.
 add_library(lodestone_models STATIC
   project_model.cpp
+  project_model_sites.cpp
   floor_plan_model.cpp
   heatmap_model.cpp
   fingerprint_table_model.cpp

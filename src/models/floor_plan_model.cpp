@@ -42,6 +42,7 @@ void FloorPlanModel::rebuild() {
   siteName_.clear();
   planImage_ = QImage();
   metresPerPixel_ = 0.0;
+  rotationDeg_ = 0.0;
   planPixelSize_ = QSize();
   pixelToSite_ = QTransform();
   rooms_.clear();
@@ -82,9 +83,13 @@ void FloorPlanModel::rebuild() {
   originPixel_ = QPointF(plan.origin_u_px, plan.origin_v_px);
   planPixelSize_ = QSize(plan.width_px, plan.height_px);
   gridOrigin_ = QPointF(site.grid_origin.x, site.grid_origin.y);
-  // x = (u - u0) * m, y = (v0 - v) * m: image rows grow down, site y grows up.
-  const double m = plan.scaled() ? plan.metres_per_pixel : kProvisionalMetresPerPixel;
-  pixelToSite_ = QTransform(m, 0, 0, -m, -plan.origin_u_px * m, plan.origin_v_px * m);
+  rotationDeg_ = plan.rotation_deg;
+  // The core's pixel -> metre map (scale, origin, axis rotation) is affine: read its transform off
+  // three pixels, so the view draws the plan exactly where the core puts every point.
+  lodestone::FloorPlan frame = plan;
+  if (!frame.scaled()) frame.metres_per_pixel = kProvisionalMetresPerPixel;
+  const lodestone::Point2 o = frame.to_site(0, 0), du = frame.to_site(1, 0), dv = frame.to_site(0, 1);
+  pixelToSite_ = QTransform(du.x - o.x, du.y - o.y, dv.x - o.x, dv.y - o.y, o.x, o.y);
   if (!plan.image.empty()) planImage_ = QImage::fromData(plan.image.data(), static_cast<int>(plan.image.size()));
 
   bounds_ = roomBox.united(fpBox);

@@ -38,6 +38,9 @@ class FloorPlanModel : public QObject {
   bool isScaled() const { return metresPerPixel_ > 0.0; }
   double metresPerPixel() const { return metresPerPixel_; }  // 0 until the surveyor sets the scale
   QPointF originPixel() const { return originPixel_; }
+  // The site +x axis, degrees counter-clockwise on screen from the plan image's rightward
+  // direction (core FloorPlan::rotation_deg); the view draws the plan turned by minus this.
+  double rotationDeg() const { return rotationDeg_; }
   QSize planPixelSize() const { return planPixelSize_; }     // as stored in the site (0 x 0 if none)
   QPointF gridOrigin() const { return gridOrigin_; }
   const QList<RoomShape>& rooms() const { return rooms_; }
@@ -68,6 +71,7 @@ class FloorPlanModel : public QObject {
   QRectF bounds_;
   double cell_ = 1.0;
   double metresPerPixel_ = 0.0;
+  double rotationDeg_ = 0.0;
   QPointF originPixel_;
   QSize planPixelSize_;
   QPointF gridOrigin_;

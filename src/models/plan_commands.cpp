@@ -1,9 +1,6 @@
 // Plan edits as QUndoCommands over ProjectModel's committed edits.
 #include "plan_commands.h"
 
-#include <QCoreApplication>
-#include <QSignalBlocker>
-
 #include "project_model.h"
 #include "survey/plan_scale.h"
 
@@ -25,30 +22,9 @@ ReframeSiteCommand::ReframeSiteCommand(ProjectModel* project, int site, lodeston
                                        lodestone::FloorPlan after, const QString& text)
     : QUndoCommand(text), project_(project), site_(site), before_(std::move(before)), after_(std::move(after)) {}
 
-bool ReframeSiteCommand::apply(const lodestone::FloorPlan& frame) {
-  const lodestone::SiteData* current = project_->site(site_);
-  if (!current) return false;
-  lodestone::SiteData moved = *current;
-  lodestone::reframe_site(moved, frame);
-  // One notification for the whole re-framing: every fingerprint moves, and models rebuilding
-  // once per fingerprint would take seconds on a house. The file gets one commit per row.
-  const bool isCurrent = site_ == project_->currentSiteIndex();
-  if (isCurrent) emit project_->aboutToChangeSite();
-  bool ok = true;
-  {
-    const QSignalBlocker quiet(project_);
-    ok = project_->updateSite(site_, moved.site);
-    // The first commit of a new project assigns the fingerprint ids; take them over.
-    for (size_t k = 0; ok && k < moved.fingerprints.size(); ++k) moved.fingerprints[k].id = current->fingerprints[k].id;
-    for (size_t k = 0; ok && k < moved.fingerprints.size(); ++k)
-      if (moved.fingerprints[k].position != current->fingerprints[k].position)
-        ok = project_->replaceFingerprint(site_, moved.fingerprints[k]);
-  }
-  emit project_->fingerprintsChanged(site_);
-  if (isCurrent) emit project_->siteChanged();
-  if (!ok) emit project_->editFailed(QCoreApplication::translate("ReframeSiteCommand", "The new plan frame could not be recorded completely."));
-  return ok;
-}
+// One call, one transaction, one notification: models rebuilding once per moved fingerprint
+// would take seconds on a house, and a half-written frame would scatter the survey over the plan.
+bool ReframeSiteCommand::apply(const lodestone::FloorPlan& frame) { return project_->reframeSite(site_, frame); }
 
 void ReframeSiteCommand::redo() {
   const bool ok = apply(after_);
@@ -57,5 +33,22 @@ void ReframeSiteCommand::redo() {
 }
 
 void ReframeSiteCommand::undo() { apply(before_); }
+
+AddSiteCommand::AddSiteCommand(ProjectModel* project, lodestone::Site site, const QString& text)
+    : QUndoCommand(text), project_(project), site_(std::move(site)) {}
+
+void AddSiteCommand::redo() {
+  previous_ = project_->currentSiteIndex();
+  const bool ok = project_->appendSite(site_);
+  index_ = ok ? project_->siteCount() - 1 : -1;
+  if (first_ && !ok) setObsolete(true);
+  first_ = false;
+}
+
+void AddSiteCommand::undo() {
+  // Only ever the last site: every later command on the stack (its own edits) is undone already.
+  if (index_ < 0 || index_ != project_->siteCount() - 1 || project_->site(index_)->site.name != site_.name) return;
+  if (project_->removeSite(index_)) project_->setCurrentSiteIndex(previous_);
+}
 
 }  // namespace lodestone::models

@@ -184,6 +184,32 @@ bool PlanEditor::setOrigin(const QPointF& px, QString* error) {
   return true;
 }
 
+bool PlanEditor::setAxis(const QPointF& alongXPx, QString* error) {
+  const lodestone::SiteData* sd = project_->currentSite();
+  if (!sd) {
+    setError(error, tr("No site is open."));
+    return false;
+  }
+  const lodestone::FloorPlan plan = sd->site.plan;
+  double degrees = 0.0;
+  try {
+    degrees = lodestone::axis_rotation_from(plan, {alongXPx.x(), alongXPx.y()});
+  } catch (const std::exception&) {
+    setError(error, tr("Click a point away from the origin, in the direction the site's x axis should run."));
+    return false;
+  }
+  if (degrees == plan.rotation_deg) return true;
+  QUndoStack* stack = project_->undoStack();
+  const int before = stack->index();
+  stack->push(new ReframeSiteCommand(project_, project_->currentSiteIndex(), plan, lodestone::with_rotation(plan, degrees),
+                                     tr("Turn the site x axis to %1\u00b0").arg(degrees, 0, 'f', 1)));
+  if (stack->index() == before) {
+    setError(error, tr("The new axis direction could not be recorded."));
+    return false;
+  }
+  return true;
+}
+
 bool PlanEditor::setGrid(double cellMetres, const QPointF& originMetres, QString* error) {
   const lodestone::SiteData* sd = project_->currentSite();
   if (!sd) {

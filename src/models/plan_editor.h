@@ -1,7 +1,8 @@
 // PlanEditor: what the Floor plan page can do to the current site, each edit validated here and
 // pushed as an undoable command (models/plan_commands.h) onto ProjectModel::undoStack(): import a
 // plan image (PNG, JPEG, or a PDF page when Qt PDF is built in), set the scale from two plan pixels
-// and a typed distance, move the origin, set the grid, add and remove rooms and obstacles.
+// and a typed distance, move the origin, turn the axes, set the grid, add and remove rooms and
+// obstacles.
 // Positions are site metres except the plan-pixel arguments, which are full-resolution image pixels.
 #pragma once
 
@@ -34,6 +35,9 @@ class PlanEditor : public QObject {
   // Sets the scale; existing rooms, obstacles and fingerprints keep their plan pixels.
   bool setScale(const QPointF& aPx, const QPointF& bPx, double metres, QString* error = nullptr);
   bool setOrigin(const QPointF& px, QString* error = nullptr);  // the site origin at this plan pixel
+  // Turns the site axes so +x runs from the origin through this plan pixel (core
+  // axis_rotation_from); everything keeps its plan pixel. Refused on the origin itself.
+  bool setAxis(const QPointF& alongXPx, QString* error = nullptr);
   bool setGrid(double cellMetres, const QPointF& originMetres, QString* error = nullptr);
   bool addRoom(const QString& name, const QPolygonF& outline, QString* error = nullptr);
   bool addObstacle(const QPolygonF& outline, QString* error = nullptr);

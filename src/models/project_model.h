@@ -87,6 +87,19 @@ class ProjectModel : public QObject {
   std::int64_t addWalk(int site, lodestone::Walk walk);
   bool removeWalk(int site, std::int64_t id);
   bool updateSite(int site, const lodestone::Site& data);  // plan, rooms, obstacles, grid; same name
+  // Site-level edits (models/project_model_sites.cpp). reframeSite moves site `site` to a new plan
+  // frame (scale, origin, axis): every fingerprint, walk waypoint and pose, room, obstacle and the
+  // grid origin keep their plan pixels (core reframe_site), written in ONE transaction, so a
+  // failure or a crash half-way leaves the file and memory in the old frame.
+  bool reframeSite(int site, const lodestone::FloorPlan& frame);
+  // appendSite adds a site (its geometry, no data) as the last one and makes it current;
+  // removeSite deletes a site with all its data. Not undoable by themselves: addSite is.
+  bool appendSite(const lodestone::Site& site);
+  bool removeSite(int site);
+  // The undoable "Add floor": a new empty site named `name` (trimmed), current once added. Refuses
+  // an empty or taken name with *error set, and adds nothing to the undo stack then.
+  bool addSite(const QString& name, QString* error = nullptr);
+  static QString checkSiteName(const lodestone::Project& project, const QString& name);  // "" = usable
   int fingerprintRow(int site, std::int64_t id) const;  // -1 when absent
   // Stores a sensor calibration (not an undoable edit: it records the sensor, not the survey).
   // Returns its id, 0 on failure (editFailed emitted).

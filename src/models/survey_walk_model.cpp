@@ -30,6 +30,17 @@ SurveyWalkModel::SurveyWalkModel(ProjectModel* project, SourceManager* sources, 
       cancel();
       emit message(tr("Walk cancelled: another site was chosen."));
     }
+    // Re-scaled (or origin or axis moved) on the Floor plan page while walking: the waypoints
+    // clicked so far keep their plan pixels, like everything already stored.
+    const lodestone::SiteData* sd = project_->currentSite();
+    if (recorder_.recording() && sd) {
+      const lodestone::FloorPlan& now = sd->site.plan;
+      if (now.metres_per_pixel != frame_.metres_per_pixel || now.origin_u_px != frame_.origin_u_px ||
+          now.origin_v_px != frame_.origin_v_px || now.rotation_deg != frame_.rotation_deg) {
+        recorder_.reframe(frame_, now);
+        frame_ = now;
+      }
+    }
     emit changed();
   });
 }
@@ -49,6 +60,8 @@ bool SurveyWalkModel::start(QString* why) {
   if (!sources_->hasSource() || sources_->state() != sensors::SampleSource::State::Streaming)
     return fail(tr("No sensor is streaming: connect one on the Sensor page."));
   site_ = project_->currentSiteIndex();
+  frame_ = project_->currentSite()->site.plan;
+  frame_.image.clear();  // only the frame is needed, not a copy of the image
   const QString name = tr("Walk %1").arg(QDateTime::currentDateTime().toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
   recorder_.start(name.toStdString(), sources_->sourceId().toStdString());
   emit changed();

@@ -48,6 +48,7 @@ class SurveyWalkModel : public QObject {
   SourceManager* sources_;
   lodestone::WalkRecorder recorder_;
   int site_ = -1;
+  lodestone::FloorPlan frame_;  // the site's plan frame the running walk's waypoints are in
 };
 
 }  // namespace lodestone::models

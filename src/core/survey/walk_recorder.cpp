@@ -3,7 +3,14 @@
 
 #include <utility>
 
+#include "survey/plan_scale.h"
+
 namespace lodestone {
+
+void WalkRecorder::reframe(const FloorPlan& from, const FloorPlan& to) {
+  for (Waypoint& w : walk_.waypoints) w.position = reframe_point(from, to, w.position);
+  for (Point2& p : walk_.poses) p = reframe_point(from, to, p);
+}
 
 void WalkRecorder::start(std::string name, std::string sensor_id) {
   walk_ = Walk{};

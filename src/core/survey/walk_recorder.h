@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "survey/site.h"
 #include "survey/walk.h"
 
 namespace lodestone {
@@ -24,6 +25,9 @@ class WalkRecorder {
   Walk finish();
   static bool usable(const Walk& w) { return w.waypoints.size() >= 2 && !w.samples.empty(); }
   void cancel();
+  // The plan frame changed under a running walk (re-scale, origin, axis): the waypoints clicked so
+  // far move with it so they stay on their plan pixels (survey/plan_scale.h reframe_point).
+  void reframe(const FloorPlan& from, const FloorPlan& to);
 
  private:
   Walk walk_;
