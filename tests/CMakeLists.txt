@@ -24,6 +24,7 @@ if(LODESTONE_BUILD_GUI)
     add_subdirectory(packaging)
   endif()
   add_subdirectory(cli)
+  add_subdirectory(docs)  # docs/cli pages against lodestone-cli --help, their examples run
 endif()
 if(LODESTONE_FUZZ AND CMAKE_CXX_COMPILER_ID MATCHES "Clang")  # libFuzzer targets: tests/fuzz/run-fuzzers
   add_subdirectory(fuzz)
