@@ -26,6 +26,7 @@
 
 #include "floor_plan_model.h"
 #include "floor_plan_view.h"
+#include "plan_axes_item.h"
 #include "plan_editor.h"
 #include "project_model.h"
 
@@ -51,6 +52,12 @@ FloorPlanTools::FloorPlanTools(models::ProjectModel* project, models::FloorPlanM
   pen.setCosmetic(true);
   preview_ = view_->scene()->addPath(QPainterPath(), pen);
   preview_->setZValue(FloorPlanView::OverlayLayer);
+  axes_ = new PlanAxesItem;  // scene (0, 0) is the site origin, whatever the frame
+  axes_->setZValue(FloorPlanView::OverlayLayer);
+  view_->scene()->addItem(axes_);
+  // The arrows run right and up from the origin, which is often a corner of the plan.
+  const int room = static_cast<int>(PlanAxesItem::kArrowPixels) + 24;
+  view_->setFitMargins(QMargins(0, room, room, 0));
   connect(view_, &FloorPlanView::clicked, this, &FloorPlanTools::handleClick);
   connect(view_, &FloorPlanView::hovered, this, [this](const QPointF&) { updatePreview(); });
   connect(plan_, &models::FloorPlanModel::changed, this, &FloorPlanTools::updateFromModel);
@@ -64,6 +71,11 @@ QWidget* FloorPlanTools::buildToolRow() {
   auto* bar = new QWidget(this);
   auto* row = new QHBoxLayout(bar);
   row->setContentsMargins(0, 0, 0, 0);
+  auto* addFloorButton = new QPushButton(tr("Add floor\u2026"), bar);
+  addFloorButton->setObjectName(QStringLiteral("addFloorButton"));
+  addFloorButton->setToolTip(tr("Add another floor (site) to the project, with its own plan and survey"));
+  connect(addFloorButton, &QPushButton::clicked, this, &FloorPlanTools::addFloor);
+  row->addWidget(addFloorButton);
   auto* import = new QPushButton(tr("Import plan\u2026"), bar);
   import->setObjectName(QStringLiteral("importPlanButton"));
   import->setToolTip(models::PlanEditor::pdfSupported()
@@ -83,6 +95,8 @@ QWidget* FloorPlanTools::buildToolRow() {
       {Tool::Pan, "toolPan", tr("Pan"), tr("Drag to pan, wheel to zoom, double-click to fit")},
       {Tool::Scale, "toolScale", tr("Scale"), tr("Click both ends of a long known distance, then type it")},
       {Tool::Origin, "toolOrigin", tr("Origin"), tr("Click the point that becomes x = 0, y = 0 (x right, y up)")},
+      {Tool::Axis, "toolAxis", tr("Axis"),
+       tr("After the origin: click a point along the site's +x axis (a long wall); the axes turn, nothing moves on the plan")},
       {Tool::Room, "toolRoom", tr("Room"), tr("Click the corners of a room; Finish (or click the first corner) closes it")},
       {Tool::Obstacle, "toolObstacle", tr("Obstacle"), tr("Click two opposite corners of a cabinet or wardrobe: its cells are not surveyed")},
   };
@@ -247,6 +261,7 @@ QString FloorPlanTools::instructions() const {
                                       .arg(points_.size() + 1)
                                 : tr("Scale: type the measured distance and apply.");
     case Tool::Origin: return tr("Origin: click the point that becomes x = 0, y = 0.");
+    case Tool::Axis: return tr("Axis: click a point in the direction the site's +x axis runs from the origin.");
     case Tool::Room:
       return tr("Room: %n corner(s) placed; click the first corner or Finish to close.", nullptr,
                 static_cast<int>(points_.size()));
@@ -266,6 +281,13 @@ void FloorPlanTools::handleClick(const QPointF& site) {
     case Tool::Origin: {
       QString error;
       report(editor_->setOrigin(plan_->siteToPixel(site), &error), error);
+      break;
+    }
+    case Tool::Axis: {
+      QString error;
+      const bool ok = editor_->setAxis(plan_->siteToPixel(site), &error);
+      report(ok, error);
+      if (ok) view_->fitSite();  // the plan turned under the axes
       break;
     }
     case Tool::Room: {
@@ -409,7 +431,8 @@ void FloorPlanTools::updateFromModel() {
     scaleLabel_->setText(plan_->hasPlanImage() ? tr("<b>Scale not set</b>: use Scale before drawing")
                                                : tr("No plan image"));
   tools_->button(static_cast<int>(Tool::Scale))->setEnabled(hasSite && plan_->hasPlanImage());
-  for (Tool t : {Tool::Origin, Tool::Room, Tool::Obstacle}) {
+  axes_->setVisible(hasSite && (plan_->isScaled() || !plan_->hasPlanImage()));
+  for (Tool t : {Tool::Origin, Tool::Axis, Tool::Room, Tool::Obstacle}) {
     QAbstractButton* b = tools_->button(static_cast<int>(t));
     b->setEnabled(hasSite && !needsScale);
   }

@@ -1,7 +1,8 @@
 // FloorPlanTools: the plan-editing bar of the Floor plan page and the click handling behind it:
-// import a plan image, set the scale (two clicks and a typed distance, with the short-reference
-// warnings), set the origin, draw rooms (named polygons) and obstacles (two corners), choose the
-// grid, undo and redo. Edits go through models::PlanEditor onto the project's undo stack; this
+// add a floor, import a plan image, set the scale (two clicks and a typed distance, with the
+// short-reference warnings), set the origin and the direction of the x axis (shown as an arrow
+// pair at the origin), draw rooms (named polygons) and obstacles (two corners), choose the grid,
+// undo and redo. Edits go through models::PlanEditor onto the project's undo stack; this
 // widget only collects clicks and draws the shape being drawn.
 #pragma once
 
@@ -13,6 +14,7 @@ class QAbstractButton;
 class QButtonGroup;
 class QComboBox;
 class QDoubleSpinBox;
+class QGraphicsItem;
 class QGraphicsPathItem;
 class QLabel;
 class QLineEdit;
@@ -34,7 +36,7 @@ class FloorPlanTools : public QWidget {
   Q_OBJECT
 
  public:
-  enum class Tool { Pan, Scale, Origin, Room, Obstacle };
+  enum class Tool { Pan, Scale, Origin, Axis, Room, Obstacle };
   Q_ENUM(Tool)
 
   FloorPlanTools(models::ProjectModel* project, models::FloorPlanModel* plan, FloorPlanView* view,
@@ -46,9 +48,13 @@ class FloorPlanTools : public QWidget {
   QString instructions() const;                 // the line telling the surveyor what to do next
   int pendingPoints() const { return static_cast<int>(points_.size()); }
   bool importPlanFile(const QString& path);     // false (message shown) on a bad file
+  QGraphicsItem* axesItem() const;              // the x/y arrows at the site origin
 
  public slots:
   void importPlan();    // asks for a file
+  // "Add floor...": asks for a name (again, with the reason, after an empty or taken one), adds
+  // the floor as one undo step, selects it and offers to import its plan (floor_plan_floors.cpp).
+  void addFloor();
   void applyScale();    // uses the two clicked points and the typed distance
   void finishShape();   // closes the room being drawn
   void cancelShape();
@@ -72,6 +78,7 @@ class FloorPlanTools : public QWidget {
   Tool tool_ = Tool::Pan;
   QList<QPointF> points_;  // site metres of the clicks of the tool in use
   QGraphicsPathItem* preview_ = nullptr;
+  QGraphicsItem* axes_ = nullptr;
 
   QButtonGroup* tools_;
   QComboBox* cell_;

@@ -234,8 +234,11 @@ void FloorPlanView::fitSite() {
   if (b.isEmpty()) return;
   fitInView(b.adjusted(-0.6, -0.6, 0.6, 0.6), Qt::KeepAspectRatio);
   // Leave the bottom strip to the scale bar so it does not cover the plan at the fitted zoom.
-  const double reserve = (fontMetrics().height() + 30) / std::max(1e-9, pixelsPerMetre());
-  fitInView(b.adjusted(-0.6, -0.6, 0.6, 0.6 + reserve), Qt::KeepAspectRatio);
+  const double m = 1.0 / std::max(1e-9, pixelsPerMetre());  // metres per screen pixel at this zoom
+  const double reserve = (fontMetrics().height() + 30 + fit_margins_.bottom()) * m;
+  fitInView(b.adjusted(-0.6 - fit_margins_.left() * m, -0.6 - fit_margins_.top() * m,
+                       0.6 + fit_margins_.right() * m, 0.6 + reserve),
+            Qt::KeepAspectRatio);
 }
 
 void FloorPlanView::wheelEvent(QWheelEvent* event) {

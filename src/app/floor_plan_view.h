@@ -8,6 +8,7 @@
 
 #include <QGraphicsView>
 #include <QList>
+#include <QMargins>
 #include <QPointF>
 
 class QGraphicsItem;
@@ -52,6 +53,9 @@ class FloorPlanView : public QGraphicsView {
   // an empty cell is work to do, drawn by its own cell layer, not a place that was left out.
   void setUnsurveyedSlashesVisible(bool on);
   double mapOpacity() const { return map_opacity_; }
+  // Extra room (screen pixels) fitSite() leaves around the site for a page's overlays that stick
+  // out of it, such as the Floor plan page's axis arrows at the origin. None by default.
+  void setFitMargins(const QMargins& pixels) { fit_margins_ = pixels; }
 
  public slots:
   void fitSite();  // shows the whole site; the view keeps fitting on resize until the user zooms
@@ -86,6 +90,7 @@ class FloorPlanView : public QGraphicsView {
   bool points_visible_ = true;
   bool slashes_visible_ = true;
   bool auto_fit_ = true;
+  QMargins fit_margins_;
   std::optional<QPoint> press_;  // where a left button went down, to tell a click from a pan
 };
 

@@ -1,20 +1,27 @@
 // The Floor plan page driven as a surveyor would, offscreen, on the demo house: import a plan
 // image, set the scale by two mouse clicks on the view and a typed distance, draw a room, mark an
-// obstacle, undo; the core follows each step. Then the heatmap: the pixels on screen inside a cell
+// obstacle, turn the axes by clicking along +x, add a floor through its dialogs, undo; the core
+// and the project file follow each step. Then the heatmap: the pixels on screen inside a cell
 // carry that cell's colour, which is the legend's colour for its value; a difference map against a
 // second survey; the PNG export; screenshots of the pages for review.
 #include <cmath>
+#include <functional>
 
+#include <QApplication>
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QGraphicsItem>
 #include <QImage>
+#include <QInputDialog>
 #include <QLabel>
 #include <QLineEdit>
+#include <QMessageBox>
 #include <QPainter>
 #include <QPushButton>
 #include <QTableView>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QtTest>
@@ -153,6 +160,116 @@ class TestFloorPlanPage : public QObject {
     QTest::mouseClick(page_->findChild<QToolButton*>(QStringLiteral("undoButton")), Qt::LeftButton);
     QCOMPARE(project_.currentSite()->site.plan.metres_per_pixel, 0.02);
     QVERIFY(std::abs(project_.currentSite()->fingerprints[5].position.x - fp0.position.x) < 1e-9);
+    page_->view()->fitSite();
+  }
+
+  void axisToolTurnsTheFrameAndUndoTurnsItBack() {
+    const SiteData before = *project_.currentSite();
+    QCOMPARE(before.site.plan.rotation_deg, 0.0);
+    QVERIFY(!before.walks.empty());
+    page_->view()->fitSite();
+    QVERIFY(page_->tools()->axesItem()->isVisible());
+    QCOMPARE(page_->tools()->axesItem()->scenePos(), QPointF(0, 0));  // drawn at the site origin
+    auto* axisButton = page_->findChild<QToolButton*>(QStringLiteral("toolAxis"));
+    QVERIFY(axisButton && axisButton->isEnabled());
+    QTest::mouseClick(axisButton, Qt::LeftButton);
+    QCOMPARE(page_->tools()->tool(), Tool::Axis);
+    QVERIFY(page_->findChild<QLabel*>(QStringLiteral("toolHelp"))->text().contains(QStringLiteral("+x axis")));
+    // The plan's "up" (site +y so far) becomes the site +x axis: a quarter turn.
+    QTest::mouseClick(page_->view()->viewport(), Qt::LeftButton, {}, viewPoint({0.0, 6.0}));
+    const SiteData& turned = *project_.currentSite();
+    const double rot = turned.site.plan.rotation_deg;
+    QVERIFY2(std::abs(rot - 90.0) < 0.5, qPrintable(QString::number(rot)));  // clicks land on whole pixels
+    // Nothing moved on the plan: fingerprints and walk waypoints keep their image pixels.
+    const auto pixel = [](const FloorPlan& plan, const Point2& p) {
+      double u = 0, v = 0;
+      plan.to_pixel(p, u, v);
+      return QPointF(u, v);
+    };
+    for (const size_t k : {size_t(0), size_t(5), before.fingerprints.size() - 1}) {
+      const QPointF a = pixel(before.site.plan, before.fingerprints[k].position);
+      const QPointF b = pixel(turned.site.plan, turned.fingerprints[k].position);
+      QVERIFY(std::abs(a.x() - b.x()) < 1e-6 && std::abs(a.y() - b.y()) < 1e-6);
+    }
+    const QPointF w0 = pixel(before.site.plan, before.walks[0].waypoints[1].position);
+    const QPointF w1 = pixel(turned.site.plan, turned.walks[0].waypoints[1].position);
+    QVERIFY(std::abs(w0.x() - w1.x()) < 1e-6 && std::abs(w0.y() - w1.y()) < 1e-6);
+    // The 14 m x 16 m plan now lies 16 m along x and 14 m along y in the view.
+    const QRectF span = page_->floorPlanModel()->pixelToSite().mapRect(QRectF(page_->floorPlanModel()->planImage().rect()));
+    QVERIFY2(std::abs(span.width() - 16.0) < 0.2 && std::abs(span.height() - 14.0) < 0.2,
+             qPrintable(QStringLiteral("%1 x %2").arg(span.width()).arg(span.height())));
+    {
+      const Project onDisk = ProjectFile::open(project_.filePath().toStdString()).load();
+      QCOMPARE(onDisk.sites[0].site.plan.rotation_deg, rot);
+    }
+    page_->tools()->setTool(Tool::Pan);
+    grab(page_.get(), "floor_plan_axis.png");
+
+    QTest::mouseClick(page_->findChild<QToolButton*>(QStringLiteral("undoButton")), Qt::LeftButton);
+    QCOMPARE(project_.currentSite()->site.plan.rotation_deg, 0.0);
+    QVERIFY(std::abs(project_.currentSite()->fingerprints[5].position.x - before.fingerprints[5].position.x) < 1e-9);
+    QVERIFY(std::abs(project_.currentSite()->walks[0].waypoints[1].position.y -
+                     before.walks[0].waypoints[1].position.y) < 1e-9);
+    QCOMPARE(ProjectFile::open(project_.filePath().toStdString()).load().sites[0].site.plan.rotation_deg, 0.0);
+    page_->view()->fitSite();
+  }
+
+  void addFloorButtonAsksForANameAndSelectsTheFloor() {
+    const int sites0 = project_.siteCount();
+    QStringList warnings;
+    // The dialogs are modal: answer each one from a timer, in order, checking what it is.
+    QList<std::function<bool(QWidget*)>> answers;
+    const auto typeName = [](const QString& text) {
+      return [text](QWidget* w) {
+        auto* dialog = qobject_cast<QInputDialog*>(w);
+        if (!dialog) return false;
+        dialog->setTextValue(text);
+        dialog->accept();
+        return true;
+      };
+    };
+    const auto acknowledge = [&warnings](QWidget* w) {
+      auto* box = qobject_cast<QMessageBox*>(w);
+      if (!box) return false;
+      warnings << box->text();
+      box->accept();
+      return true;
+    };
+    answers << typeName(QStringLiteral("House")) << acknowledge << typeName(QStringLiteral("  ")) << acknowledge
+            << typeName(QStringLiteral("Loft")) << [](QWidget* w) {
+                 auto* box = qobject_cast<QMessageBox*>(w);
+                 if (!box || !box->button(QMessageBox::No)) return false;
+                 box->button(QMessageBox::No)->click();  // import the plan later
+                 return true;
+               };
+    QTimer poll;
+    poll.setInterval(20);
+    connect(&poll, &QTimer::timeout, this, [&answers] {
+      QWidget* modal = QApplication::activeModalWidget();
+      if (modal && modal->isVisible() && !answers.isEmpty() && answers.front()(modal)) answers.removeFirst();
+    });
+    poll.start();
+    auto* add = page_->findChild<QPushButton*>(QStringLiteral("addFloorButton"));
+    QVERIFY(add);
+    QTest::mouseClick(add, Qt::LeftButton);  // returns when the last dialog is answered
+    poll.stop();
+    QVERIFY2(answers.isEmpty(), qPrintable(QString::number(answers.size())));
+    QCOMPARE(warnings.size(), 2);
+    QVERIFY2(warnings[0].contains(QStringLiteral("already a floor called")), qPrintable(warnings[0]));
+    QVERIFY2(warnings[1].contains(QStringLiteral("needs a name")), qPrintable(warnings[1]));
+    QCOMPARE(project_.siteCount(), sites0 + 1);
+    QCOMPARE(project_.currentSiteName(), QStringLiteral("Loft"));
+    QCOMPARE(page_->floorPlanModel()->siteName(), QStringLiteral("Loft"));
+    QVERIFY(!page_->floorPlanModel()->hasPlanImage());
+    QVERIFY(page_->findChild<QPushButton*>(QStringLiteral("importPlanButton"))->isEnabled());
+    QCOMPARE(ProjectFile::open(project_.filePath().toStdString()).load().sites.back().site.name, std::string("Loft"));
+    grab(page_.get(), "floor_plan_new_floor.png");
+
+    // One undo step takes the floor away again, in the file too, and the House is current again.
+    QTest::mouseClick(page_->findChild<QToolButton*>(QStringLiteral("undoButton")), Qt::LeftButton);
+    QCOMPARE(project_.siteCount(), sites0);
+    QCOMPARE(project_.currentSiteName(), QStringLiteral("House"));
+    QCOMPARE(ProjectFile::open(project_.filePath().toStdString()).load().sites.size(), size_t(sites0));
     page_->view()->fitSite();
   }
 
