@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
+#include <QTransform>
 #include <clocale>
 #include <cmath>
 #include <cstdlib>
@@ -70,13 +71,14 @@ void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std:
   if (with_plan) {
     const QImage plan_image = QImage::fromData(plan.image.data(), static_cast<int>(plan.image.size()));
     if (!plan_image.isNull()) {
-      // The plan's corners in site metres, then in output pixels; clipped to the mapped area.
-      const Point2 top_left = plan.to_site(0, 0);
-      const Point2 bottom_right = plan.to_site(plan_image.width(), plan_image.height());
+      // Plan pixel -> site metres (scale, origin, axis rotation) -> output pixel is affine: read it
+      // off three pixels, so a turned plan is drawn turned; clipped to the mapped area.
+      const QPointF o = to_px(plan.to_site(0, 0)), du = to_px(plan.to_site(1, 0)) - o, dv = to_px(plan.to_site(0, 1)) - o;
       p.save();
       p.setClipRect(QRectF(map_origin, QSizeF(map_w, map_h)));
       p.setRenderHint(QPainter::SmoothPixmapTransform);
-      p.drawImage(QRectF(to_px(top_left), to_px(bottom_right)), plan_image);
+      p.setTransform(QTransform(du.x(), du.y(), dv.x(), dv.y(), o.x(), o.y()));
+      p.drawImage(QPointF(0, 0), plan_image);
       p.restore();
     }
   }

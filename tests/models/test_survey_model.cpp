@@ -16,6 +16,7 @@
 #include "capture_session.h"
 #include "project_model.h"
 #include "sim/demo_site.h"
+#include "survey/plan_scale.h"
 #include "simulated_source.h"
 #include "source_manager.h"
 #include "survey_model.h"
@@ -254,6 +255,26 @@ class TestSurveyModel : public QObject {
     QString why;
     QVERIFY(!walks.finish(&why));
     QVERIFY(why.contains(QStringLiteral("two waypoints")));
+  }
+
+  void walkInProgressFollowsARescale() {
+    Rig rig;
+    models::SurveyWalkModel walks(&rig.project, &rig.sources);
+    const lodestone::FloorPlan before = rig.project.currentSite()->site.plan;
+    QVERIFY(before.scaled());
+    QVERIFY(walks.start());
+    rig.ticks(1);
+    QVERIFY(walks.addWaypoint({2.0, 1.0}));
+    // The Floor plan page re-scales (plan 25 % bigger) while the surveyor walks.
+    QVERIFY(rig.project.reframeSite(0, lodestone::with_scale(before, before.metres_per_pixel * 1.25)));
+    QCOMPARE(walks.current().waypoints[0].position.x, 2.5);  // the clicked point kept its plan pixel
+    QCOMPARE(walks.current().waypoints[0].position.y, 1.25);
+    rig.ticks(10);
+    QVERIFY(walks.addWaypoint({4.0, 1.25}));
+    QVERIFY(walks.finish());
+    const lodestone::Walk& stored = rig.project.currentSite()->walks.back();
+    QCOMPARE(stored.waypoints[0].position.x, 2.5);
+    QCOMPARE(stored.waypoints[1].position.x, 4.0);
   }
 
   void secondWindowIsRefusedAndReopenSeesEveryCell() {

@@ -181,3 +181,25 @@ TEST(WalkRecorder, WaypointsTakeTheLatestSampleTime) {
   EXPECT_NEAR(value(fps[0].mean, Component::Xs), 30.0, 1e-9);
   EXPECT_NEAR(value(fps[2].mean, Component::Xs), 50.0, 1e-9);
 }
+
+TEST(WalkRecorder, ReframeKeepsTheClickedWaypointsOnTheirPlanPixels) {
+  FloorPlan from;
+  from.metres_per_pixel = 0.02;
+  from.origin_u_px = 100;
+  from.origin_v_px = 900;
+  FloorPlan to = from;
+  to.metres_per_pixel = 0.025;  // re-scaled while walking
+  to.rotation_deg = 90;         // and the axis turned
+  WalkRecorder rec;
+  rec.start("walk", "sim:demo");
+  rec.add_sample(sample(0.0, Vec3(30, 0, 0)));
+  ASSERT_TRUE(rec.add_waypoint({2.0, 3.0}));  // plan pixel (200, 750)
+  rec.reframe(from, to);
+  double u = 0, v = 0;
+  to.to_pixel(rec.walk().waypoints[0].position, u, v);
+  EXPECT_NEAR(u, 200.0, 1e-9);
+  EXPECT_NEAR(v, 750.0, 1e-9);
+  EXPECT_NEAR(rec.walk().waypoints[0].position.x, 150 * 0.025, 1e-12);  // 150 px up is +x now
+  EXPECT_NEAR(rec.walk().waypoints[0].position.y, -100 * 0.025, 1e-12);
+  EXPECT_DOUBLE_EQ(rec.walk().waypoints[0].t, 0.0);
+}
