@@ -122,6 +122,7 @@ bool PlanEditor::importPlan(const QString& path, QString* error, int pdfPage, do
     plan.metres_per_pixel = 0.0;  // the surveyor sets it with two clicks and a distance
     plan.origin_u_px = 0.0;
     plan.origin_v_px = image.height();
+    plan.rotation_deg = 0.0;  // a new plan starts upright; the Axis tool turns it
   }
   return pushSite(std::move(after), tr("Import floor plan %1").arg(QFileInfo(path).fileName()), error);
 }

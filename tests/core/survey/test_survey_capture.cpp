@@ -203,3 +203,21 @@ TEST(WalkRecorder, ReframeKeepsTheClickedWaypointsOnTheirPlanPixels) {
   EXPECT_NEAR(rec.walk().waypoints[0].position.y, -100 * 0.025, 1e-12);
   EXPECT_DOUBLE_EQ(rec.walk().waypoints[0].t, 0.0);
 }
+
+TEST(SurveyGrid, ExtentOfATurnedPlanWithoutRooms) {
+  SiteData sd;
+  sd.site.plan.width_px = 400;  // 8 m x 6 m at 0.02 m/px, origin at the bottom-left corner
+  sd.site.plan.height_px = 300;
+  sd.site.plan.metres_per_pixel = 0.02;
+  sd.site.plan.origin_v_px = 300;
+  const Bounds upright = survey_extent(sd);
+  EXPECT_NEAR(upright.width(), 8.0, 1e-12);
+  EXPECT_NEAR(upright.height(), 6.0, 1e-12);
+  // x up the plan: the plan lies 6 m along x and 8 m along -y, all four corners counted.
+  sd.site.plan.rotation_deg = 90;
+  const Bounds turned = survey_extent(sd);
+  EXPECT_NEAR(turned.min_x, 0.0, 1e-12);
+  EXPECT_NEAR(turned.max_x, 6.0, 1e-12);
+  EXPECT_NEAR(turned.min_y, -8.0, 1e-12);
+  EXPECT_NEAR(turned.max_y, 0.0, 1e-12);
+}
