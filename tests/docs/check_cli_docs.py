@@ -9,17 +9,20 @@
    `lodestone-cli demo` has been run (so ./lodestone-demo/demo.lodestone exists). A `$ ` line is a
    command (a trailing backslash continues it), the lines after it are its standard output. A
    command must exit 0 and print the documented lines: a line `...` stands for output left out,
-   everything else must match line by line (trailing spaces ignored). Timing values (iterations/s,
-   durations) are masked on both sides. A block whose fence reads ```console output-varies (a
+   everything else must match line by line (trailing spaces ignored; decimal numbers to 1e-9
+   relative, as builds differ in the last digits). Timing values (iterations/s, durations) are
+   masked on both sides. A block whose fence reads ```console output-varies (a
    recording of a live source) is run but its output not compared.
-   Skipped with a message: blocks that use serial:, bt: or ble: sources (hardware) and blocks that
-   use $DATASETS when the datasets, or the file named, are not there.
+   Skipped with a message: blocks that use serial:, bt: or ble: sources (hardware), blocks that
+   use $DATASETS when the datasets, or the file named, are not there, and blocks that run a
+   program that is not installed (pdftotext, python3).
 
 Usage: check_cli_docs.py --cli PATH --docs DIR [--datasets DIR] [--optional-verbs a,b] [--only VERB]
 Exit code 0 when everything holds, 1 with one line per problem otherwise.
 """
 
 import argparse
+import math
 import os
 import re
 import shlex
@@ -178,6 +181,30 @@ def normalise(lines):
     return out
 
 
+NUMBER = re.compile(r"(-?\d+\.\d+(?:[eE][-+]?\d+)?|-?\d+[eE][-+]?\d+)")
+
+
+def same_line(doc, out):
+    """Equal, except that decimal numbers need only agree to 1e-9 relative: full-precision output
+    (JSON, CSV) differs in its last digits between Release, Debug and sanitizer builds."""
+    if doc == out:
+        return True
+    a, b = NUMBER.split(doc), NUMBER.split(out)
+    if len(a) != len(b):
+        return False
+    for i, (x, y) in enumerate(zip(a, b)):
+        if i % 2 == 0:
+            if x != y:
+                return False
+        elif not math.isclose(float(x), float(y), rel_tol=1e-9, abs_tol=1e-12):
+            return False
+    return True
+
+
+def same_lines(doc, out):
+    return len(doc) == len(out) and all(same_line(x, y) for x, y in zip(doc, out))
+
+
 def output_mismatch(expected, actual):
     """None when `actual` shows `expected` (with `...` gaps), else a sentence saying where not."""
     expected, actual = normalise(expected), normalise(actual)
@@ -203,7 +230,7 @@ def output_mismatch(expected, actual):
         found = None
         last_start = 0 if (first and not open_start) else len(actual) - n
         for j in range(pos, max(pos, last_start) + 1):
-            if actual[j:j + n] == seg:
+            if same_lines(seg, actual[j:j + n]):
                 found = j
                 break
         if found is None:
