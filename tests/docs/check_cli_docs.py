@@ -22,10 +22,8 @@ Exit code 0 when everything holds, 1 with one line per problem otherwise.
 """
 
 import argparse
-import math
 import os
 import re
-import shlex
 import shutil
 import subprocess
 import sys
@@ -33,15 +31,11 @@ import tempfile
 import time
 from pathlib import Path
 
+from doc_pages import (cli_invocations, console_blocks, documented_options, output_mismatch, simple_commands,
+                       undocumented_json_keys)
+
 HARDWARE = re.compile(r"(?:^|[\s'\"=])(serial|bt|ble):")
 DATASET_PATH = re.compile(r"\$(?:\{DATASETS\}|DATASETS)(/[^\s'\"|;&)?]*)?")
-# Values that depend on the machine's speed, masked before output lines are compared.
-VOLATILE = [
-    (re.compile(r"\b\d+ iterations/s\b"), "N iterations/s"),
-    (re.compile(r'("iterations_per_s": ?)[-+0-9.eE]+'), r"\1N"),
-    (re.compile(r'("duration_s": ?)[-+0-9.eE]+'), r"\1N"),
-    (re.compile(r"^(Recorded \d+ samples from .* in )[0-9.]+( s)"), r"\1N\2"),
-]
 COMMAND_TIMEOUT_S = 120
 
 
@@ -75,170 +69,6 @@ def options_from_help(cli, verb):
             if m and m.group(1) != "help":
                 opts.add(m.group(1))
     return opts
-
-
-def section(text, title):
-    """The lines of the `## title` section (up to the next `## `)."""
-    m = re.search(r"^## " + re.escape(title) + r"\s*$(.*?)(?=^## |\Z)", text, re.M | re.S)
-    return m.group(1) if m else None
-
-
-def documented_options(text):
-    body = section(text, "Options")
-    if body is None:
-        return None
-    opts = set()
-    for line in body.splitlines():
-        if not line.startswith("|"):
-            continue
-        first = line.split("|")[1]
-        opts.update(re.findall(r"--([a-z0-9][a-z0-9-]*)", first))
-    return opts
-
-
-def console_blocks(text):
-    """[(info, [(command, [output lines])])] for every ```console block."""
-    blocks = []
-    lines = text.splitlines()
-    i = 0
-    while i < len(lines):
-        m = re.match(r"^```console(.*)$", lines[i])
-        if not m:
-            i += 1
-            continue
-        info = m.group(1).split()
-        i += 1
-        body = []
-        while i < len(lines) and not lines[i].startswith("```"):
-            body.append(lines[i])
-            i += 1
-        i += 1
-        commands = []
-        j = 0
-        while j < len(body):
-            if not body[j].startswith("$ "):
-                if not commands:
-                    raise ValueError(f"output before the first command: {body[j]!r}")
-                commands[-1][1].append(body[j])
-                j += 1
-                continue
-            cmd = body[j][2:]
-            while cmd.endswith("\\") and j + 1 < len(body):
-                j += 1
-                cmd = cmd[:-1] + "\n" + body[j]
-            commands.append((cmd, []))
-            j += 1
-        blocks.append((info, commands))
-    return blocks
-
-
-OPERATORS = {"|", "||", "&&", ";", "&", "|&"}
-
-
-def simple_commands(command):
-    """The words of each simple command in a shell command line (split at |, &&, ||, ;, &)."""
-    lexer = shlex.shlex(command.replace("\\\n", " "), posix=True, punctuation_chars=True)
-    lexer.whitespace_split = True
-    commands, words = [], []
-    try:
-        tokens = list(lexer)
-    except ValueError:  # unbalanced quotes: bash will complain when it runs
-        tokens = command.split()
-    for t in tokens:
-        if t in OPERATORS:
-            commands.append(words)
-            words = []
-        else:
-            words.append(t)
-    commands.append(words)
-    return [w for w in commands if w]
-
-
-def cli_invocations(command):
-    """(verb, [option names]) for each `lodestone-cli VERB ...` in a shell command line."""
-    found = []
-    for words in simple_commands(command):
-        if len(words) >= 2 and words[0] == "lodestone-cli":
-            opts = []
-            for w in words[2:]:
-                if w == "--":
-                    break
-                if w.startswith("--") and len(w) > 2:
-                    opts.append(w[2:].split("=", 1)[0])
-                elif w == "-o":
-                    opts.append("output")
-            found.append((words[1], opts))
-    return found
-
-
-def normalise(lines):
-    out = []
-    for line in lines:
-        line = line.rstrip()
-        for pattern, repl in VOLATILE:
-            line = pattern.sub(repl, line)
-        out.append(line)
-    return out
-
-
-NUMBER = re.compile(r"(-?\d+\.\d+(?:[eE][-+]?\d+)?|-?\d+[eE][-+]?\d+)")
-
-
-def same_line(doc, out):
-    """Equal, except that decimal numbers need only agree to 1e-9 relative: full-precision output
-    (JSON, CSV) differs in its last digits between Release, Debug and sanitizer builds."""
-    if doc == out:
-        return True
-    a, b = NUMBER.split(doc), NUMBER.split(out)
-    if len(a) != len(b):
-        return False
-    for i, (x, y) in enumerate(zip(a, b)):
-        if i % 2 == 0:
-            if x != y:
-                return False
-        elif not math.isclose(float(x), float(y), rel_tol=1e-9, abs_tol=1e-12):
-            return False
-    return True
-
-
-def same_lines(doc, out):
-    return len(doc) == len(out) and all(same_line(x, y) for x, y in zip(doc, out))
-
-
-def output_mismatch(expected, actual):
-    """None when `actual` shows `expected` (with `...` gaps), else a sentence saying where not."""
-    expected, actual = normalise(expected), normalise(actual)
-    while actual and not actual[-1]:
-        actual.pop()
-    while expected and not expected[-1]:
-        expected.pop()
-    segments, current = [], []
-    for line in expected:
-        if line.strip() == "...":
-            segments += [current, None]  # None: a gap of any length
-            current = []
-        else:
-            current.append(line)
-    segments.append(current)
-    open_start = len(segments) > 1 and segments[0] == [] and segments[1] is None
-    open_end = len(segments) > 1 and segments[-1] == [] and segments[-2] is None
-    pos, first = 0, True
-    for seg in segments:
-        if seg is None or not seg:
-            continue
-        n = len(seg)
-        found = None
-        last_start = 0 if (first and not open_start) else len(actual) - n
-        for j in range(pos, max(pos, last_start) + 1):
-            if same_lines(seg, actual[j:j + n]):
-                found = j
-                break
-        if found is None:
-            return f"documented output not printed (from the line {seg[0]!r})"
-        pos, first = found + n, False
-    if not open_end and pos != len(actual):
-        return f"more output than documented (from the line {actual[pos]!r}; add a '...' line if trimmed)"
-    return None
 
 
 def check_coverage(cli, docs, verbs, optional, problems):
@@ -348,6 +178,8 @@ def run_page(page, cli_dir, datasets, env_base, demo_dir, problems):
                 if r.returncode != 0:
                     problems.append(f"{page.name}: `{cmd}` exited {r.returncode}: {r.stderr.strip()[-600:]}")
                     break
+                for key in sorted(undocumented_json_keys(cmd, r.stdout, text)):
+                    problems.append(f"{page.name}: `{cmd}` prints the JSON key '{key}', which the page does not name")
                 if "output-varies" in info:
                     continue
                 why = output_mismatch(expected, r.stdout.splitlines())
