@@ -3,6 +3,7 @@
 add_library(lodestone_models STATIC
   project_model.cpp
   project_model_sites.cpp
+  core_text.cpp
   floor_plan_model.cpp
   heatmap_model.cpp
   fingerprint_table_model.cpp

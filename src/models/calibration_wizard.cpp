@@ -6,8 +6,10 @@
 #include <limits>
 
 #include <QDateTime>
+#include <QLocale>
 
 #include "calibration/calibration_record.h"
+#include "core_text.h"
 #include "source_manager.h"
 
 namespace lodestone::models {
@@ -74,7 +76,7 @@ bool CalibrationWizard::liveFieldInRange() const {
 QString CalibrationWizard::fieldMessage() const {
   const double lo = params_.quality.min_field_ut, hi = params_.quality.max_field_ut;
   if (!std::isfinite(live_field_ut_)) return tr("Waiting for samples from the sensor\u2026");
-  const QString b = QString::number(live_field_ut_, 'f', 1);
+  const QString b = QLocale().toString(live_field_ut_, 'f', 1);
   if (liveFieldInRange())
     return tr("Uncalibrated |B| = %1 \u00b5T, within the Earth's field range (%2\u2013%3 \u00b5T).").arg(b).arg(lo).arg(hi);
   return tr("Uncalibrated |B| = %1 \u00b5T is outside the Earth's field range (%2\u2013%3 \u00b5T): check the sensor's unit and "
@@ -133,7 +135,7 @@ bool CalibrationWizard::canSave() const {
 QStringList CalibrationWizard::shortfalls() const {
   QStringList out;
   if (!result_ || result_->accepted) return out;
-  for (const std::string& s : gate_.shortfalls(result_->quality)) out << QString::fromStdString(s);
+  out = translated(gate_.shortfall_messages(result_->quality));
   if (out.isEmpty()) out << tr("the metrics have not yet been good together");
   return out;
 }

@@ -14,6 +14,7 @@
 #include <QStandardPaths>
 #include <QUndoStack>
 
+#include "core_text.h"
 #include "io/io_error.h"
 #include "io/project_file.h"
 #include "sim/demo_site.h"
@@ -68,7 +69,7 @@ bool ProjectModel::loadFile(const QString& path, QString* error) {
     emit fileChanged(filePath_);
     return true;
   } catch (const lodestone::IoError& e) {
-    set_error(error, QString::fromStdString(e.what()));
+    set_error(error, describeIoError(e));
   } catch (const std::exception& e) {
     set_error(error, tr("%1: could not be read (%2).").arg(path, QString::fromStdString(e.what())));
   }
@@ -93,7 +94,7 @@ bool ProjectModel::saveFile(const QString& path, QString* error) {
     emit fileChanged(filePath_);
     return true;
   } catch (const lodestone::IoError& e) {
-    set_error(error, QString::fromStdString(e.what()));
+    set_error(error, describeIoError(e));
   } catch (const std::exception& e) {
     set_error(error, tr("%1: could not be written (%2).").arg(path, QString::fromStdString(e.what())));
   }

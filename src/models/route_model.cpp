@@ -4,7 +4,10 @@
 #include <cmath>
 #include <limits>
 
+#include <QLocale>
+
 #include "component_names.h"
+#include "core_text.h"
 #include "project_model.h"
 
 namespace lodestone::models {
@@ -98,7 +101,7 @@ const lodestone::EvaluationResult* RouteModel::result(int column) const {
 QString RouteModel::columnError(int column) const {
   if (!table_ || column < 0 || column >= kColumns) return error_;
   const auto& cols = roomKnownColumn(column) ? table_->room_known : table_->global;
-  return QString::fromStdString(cols[static_cast<size_t>(column % 3)].error);
+  return translatedKey(cols[static_cast<size_t>(column % 3)].error);
 }
 
 QList<QPointF> RouteModel::truth(int column) const {
@@ -164,7 +167,7 @@ QVariant RouteModel::data(const QModelIndex& index, int role) const {
   if (index.row() == RoomCorrect && roomKnown) return tr("N/A");
   if (!std::isfinite(v)) return QStringLiteral("\u2013");
   if (index.row() == Count) return QString::number(static_cast<qint64>(v));
-  return QString::number(v, 'f', index.row() == Within1m || index.row() == RoomCorrect ? 1 : 2);
+  return QLocale().toString(v, 'f', index.row() == Within1m || index.row() == RoomCorrect ? 1 : 2);
 }
 
 QVariant RouteModel::headerData(int section, Qt::Orientation orientation, int role) const {

@@ -6,6 +6,7 @@ lodestone_gtest(test_core_sim test_demo_site.cpp test_field_raster.cpp)
 lodestone_gtest(test_core_routes test_route_table.cpp test_evaluation_report.cpp)  # Table XI, Figure 15, the report
 lodestone_gtest(test_core_real_route test_real_route.cpp)  # a real mall walk against the other walks of its floor
 lodestone_gtest(test_core_plan test_plan_scale.cpp)
+lodestone_gtest(test_core_text test_message.cpp)  # keyed messages the GUI translates
 add_subdirectory(io)
 add_subdirectory(ratslam)
 add_subdirectory(calibration)

@@ -23,27 +23,29 @@ bool AcceptanceGate::update(const QualityMetrics& q) {
   return accepted_;
 }
 
+std::vector<Message> AcceptanceGate::shortfall_messages(const QualityMetrics& q) const {
+  std::vector<Message> out;
+  const auto check = [&](const char* key, double v, double limit) {
+    if (v >= limit) out.push_back(Message(key).arg(v, 2).arg(limit, 2));
+  };
+  check(LODESTONE_TR_NOOP("lodestone::core", "gaps %1 % >= %2 %"), q.gaps_pct, t_.accept_gaps_pct);
+  check(LODESTONE_TR_NOOP("lodestone::core", "variance %1 % >= %2 %"), q.variance_pct, t_.accept_variance_pct);
+  check(LODESTONE_TR_NOOP("lodestone::core", "wobble %1 % >= %2 %"), q.wobble_pct, t_.accept_wobble_pct);
+  check(LODESTONE_TR_NOOP("lodestone::core", "fit error %1 % >= %2 %"), q.fit_error_pct, t_.accept_fit_error_pct);
+  if (q.field_checked && !q.field_in_range)
+    out.push_back(Message(LODESTONE_TR_NOOP("lodestone::core", "field %1 uT outside the accepted geomagnetic range"))
+                      .arg(q.field_ut, 2));
+  if (q.field_checked && !q.field_matches_expected && q.field_deviation_pct && q.expected_field_ut)
+    out.push_back(Message(LODESTONE_TR_NOOP("lodestone::core", "field %1 uT is %2 % from the expected %3 uT"))
+                      .arg(q.field_ut, 2)
+                      .arg(*q.field_deviation_pct, 1, true)
+                      .arg(*q.expected_field_ut, 2));
+  return out;
+}
+
 std::vector<std::string> AcceptanceGate::shortfalls(const QualityMetrics& q) const {
   std::vector<std::string> out;
-  char buf[160];
-  const auto check = [&](const char* name, double v, double limit) {
-    if (v < limit) return;
-    std::snprintf(buf, sizeof buf, "%s %.2f %% >= %.2f %%", name, v, limit);
-    out.emplace_back(buf);
-  };
-  check("gaps", q.gaps_pct, t_.accept_gaps_pct);
-  check("variance", q.variance_pct, t_.accept_variance_pct);
-  check("wobble", q.wobble_pct, t_.accept_wobble_pct);
-  check("fit error", q.fit_error_pct, t_.accept_fit_error_pct);
-  if (q.field_checked && !q.field_in_range) {
-    std::snprintf(buf, sizeof buf, "field %.2f uT outside the accepted geomagnetic range", q.field_ut);
-    out.emplace_back(buf);
-  }
-  if (q.field_checked && !q.field_matches_expected && q.field_deviation_pct && q.expected_field_ut) {
-    std::snprintf(buf, sizeof buf, "field %.2f uT is %+.1f %% from the expected %.2f uT", q.field_ut,
-                  *q.field_deviation_pct, *q.expected_field_ut);
-    out.emplace_back(buf);
-  }
+  for (const Message& m : shortfall_messages(q)) out.push_back(m.text());
   return out;
 }
 

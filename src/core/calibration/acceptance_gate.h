@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "calibration/quality_metrics.h"
+#include "text/message.h"
 
 namespace lodestone {
 
@@ -38,6 +39,8 @@ class AcceptanceGate {
   bool meets_withdraw(const QualityMetrics& q) const;
   // Human-readable reasons why `q` does not meet the accept rule ("gaps 48.2 % >= 15 %"); empty when it does.
   std::vector<std::string> shortfalls(const QualityMetrics& q) const;
+  // The same as keyed messages, for the GUI to translate.
+  std::vector<Message> shortfall_messages(const QualityMetrics& q) const;
 
  private:
   AcceptanceThresholds t_;

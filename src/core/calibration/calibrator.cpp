@@ -69,7 +69,11 @@ void finish(CalibrationResult& r, std::span<const Vec3> points, const Calibratio
   }
   AcceptanceGate gate(params.acceptance);
   r.accepted = gate.update(r.quality);
-  if (!r.accepted) r.shortfalls = gate.shortfalls(r.quality);
+  if (!r.accepted) {
+    r.shortfall_messages = gate.shortfall_messages(r.quality);
+    for (const Message& m : r.shortfall_messages) r.shortfalls.push_back(m.text());
+  }
+  r.reason = r.reason_message.text();
 }
 
 void fit_circle_into(CalibrationResult& r, std::span<const Vec3> points, const CalibrationParams& params) {
@@ -97,8 +101,10 @@ CalibrationResult calibrate(std::span<const Vec3> mag, const CalibrationParams& 
   switch (params.model) {
     case ModelChoice::Circle:
       fit_circle_into(r, mag, params);
-      r.reason = format("requested: circle fit in the %s plane (rotation about %c')",
-                        std::string(plane_key(r.circle->plane)).c_str(), "xyz"[rotation_axis(r.circle->plane)]);
+      r.reason_message =
+          Message(LODESTONE_TR_NOOP("lodestone::core", "requested: circle fit in the %1 plane (rotation about %2')"))
+              .arg(std::string(plane_key(r.circle->plane)))
+              .arg("xyz"[rotation_axis(r.circle->plane)]);
       break;
     case ModelChoice::Sphere:
     case ModelChoice::AxisEllipsoid:
@@ -108,7 +114,9 @@ CalibrationResult calibrate(std::span<const Vec3> mag, const CalibrationParams& 
                                                                               : CalibrationModel::Ellipsoid;
       r.fit = fit_model(m, mag, params.fit);
       r.candidates.push_back(candidate_of(r.fit));
-      r.reason = format("requested: %s (%d-parameter fit)", std::string(model_key(m)).c_str(), algebraic_parameters(m));
+      r.reason_message = Message(LODESTONE_TR_NOOP("lodestone::core", "requested: %1 (%2-parameter fit)"))
+                             .arg(std::string(model_key(m)))
+                             .arg(algebraic_parameters(m));
       break;
     }
     case ModelChoice::Auto: {
@@ -118,16 +126,20 @@ CalibrationResult calibrate(std::span<const Vec3> mag, const CalibrationParams& 
       const PointSpread spread = point_spread(mag);
       if (spread.thickness < params.planar_thickness) {
         fit_circle_into(r, mag, params);
-        r.reason = format("auto: the samples lie in a plane (thickness %.3f < %.2f): a planar rotation about %c', "
-                          "circle fit in the %s plane; the %c' offset is not observable",
-                          spread.thickness, params.planar_thickness, "xyz"[rotation_axis(r.circle->plane)],
-                          std::string(plane_key(r.circle->plane)).c_str(), "xyz"[rotation_axis(r.circle->plane)]);
+        r.reason_message = Message(LODESTONE_TR_NOOP("lodestone::core",
+                                                     "auto: the samples lie in a plane (thickness %1 < %2): a planar "
+                                                     "rotation about %3', circle fit in the %4 plane; the %3' offset "
+                                                     "is not observable"))
+                               .arg(spread.thickness, 3)
+                               .arg(params.planar_thickness, 2)
+                               .arg("xyz"[rotation_axis(r.circle->plane)])
+                               .arg(std::string(plane_key(r.circle->plane)));
         break;
       }
       r.fit = fit_sphere(mag, params.fit);
       r.candidates.push_back(candidate_of(r.fit));
       const double gaps = sphere_quality(mag, r.fit.calibration, params.quality).gaps_pct;
-      r.reason = "auto: sphere (hard iron only)";
+      r.reason_message = Message(LODESTONE_TR_NOOP("lodestone::core", "auto: sphere (hard iron only)"));
       for (const auto m : {CalibrationModel::AxisEllipsoid, CalibrationModel::Ellipsoid}) {
         ModelCandidate c{m, false, "", 0.0, 0.0};
         if (n < min_samples(m)) {
@@ -142,9 +154,15 @@ CalibrationResult calibrate(std::span<const Vec3> mag, const CalibrationParams& 
             const double old_err = r.fit.fit_error_pct;
             if (f.fit_error_pct <= old_err - params.ellipsoid_min_gain_pct &&
                 f.fit_error_pct <= params.ellipsoid_max_ratio * old_err) {
-              r.reason = format("auto: %s: fit error %.2f %% against %.2f %% for the %s (%zu samples, gaps %.1f %%)",
-                                std::string(model_key(m)).c_str(), f.fit_error_pct, old_err,
-                                std::string(model_key(r.fit.calibration.model)).c_str(), n, gaps);
+              r.reason_message = Message(LODESTONE_TR_NOOP("lodestone::core",
+                                                           "auto: %1: fit error %2 % against %3 % for the %4 (%5 "
+                                                           "samples, gaps %6 %)"))
+                                     .arg(std::string(model_key(m)))
+                                     .arg(f.fit_error_pct, 2)
+                                     .arg(old_err, 2)
+                                     .arg(std::string(model_key(r.fit.calibration.model)))
+                                     .arg(n)
+                                     .arg(gaps, 1);
               c.note = "chosen";
               r.fit = f;
             } else {
@@ -159,8 +177,12 @@ CalibrationResult calibrate(std::span<const Vec3> mag, const CalibrationParams& 
       }
       if (r.fit.calibration.model == CalibrationModel::Sphere) {
         const ModelCandidate& last = r.candidates.back();
-        r.reason += last.fitted ? "; the ellipsoids did not improve the fit by the margin"
-                                : "; " + last.note;
+        r.reason_message =
+            last.fitted
+                ? Message(LODESTONE_TR_NOOP("lodestone::core",
+                                            "auto: sphere (hard iron only); the ellipsoids did not improve "
+                                            "the fit by the margin"))
+                : Message(LODESTONE_TR_NOOP("lodestone::core", "auto: sphere (hard iron only); %1")).arg(last.note);
       }
       break;
     }

@@ -54,8 +54,10 @@ struct CalibrationResult {
   std::optional<CircleFit> circle;     // set for the circle model
   QualityMetrics quality;
   bool accepted = false;               // a fresh AcceptanceGate's verdict on `quality`
-  std::vector<std::string> shortfalls; // why not accepted (empty when accepted)
-  std::string reason;                  // why this model was chosen
+  std::vector<std::string> shortfalls;      // why not accepted (empty when accepted), English
+  std::string reason;                       // why this model was chosen, English (CLI, JSON, project file)
+  std::vector<Message> shortfall_messages;  // the same two as keyed messages, for the GUI to translate
+  Message reason_message;
   std::vector<ModelCandidate> candidates;
   std::size_t samples = 0;             // used in the fit
   std::size_t skipped_non_finite = 0;

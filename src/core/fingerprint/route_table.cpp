@@ -3,6 +3,8 @@
 
 #include <stdexcept>
 
+#include "text/message.h"
+
 namespace lodestone {
 
 int component_set_index(ComponentSet s) {
@@ -25,7 +27,7 @@ RouteTable evaluate_route_table(const FingerprintDb& db, const Walk& walk, const
     for (ComponentSet set : kAllComponentSets) {
       RouteColumn& col = (room_known ? t.room_known : t.global)[static_cast<size_t>(component_set_index(set))];
       if (room_known && !t.rooms_available) {
-        col.error = "the database has no rooms";
+        col.error = LODESTONE_TR_NOOP("lodestone::core", "the database has no rooms");
         continue;
       }
       LocalizerParams p;
