@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <numbers>
 
+#include <QLocale>
 #include <QPainter>
 
 namespace lodestone::app {
@@ -107,8 +108,9 @@ void CalibrationLightsView::paintEvent(QPaintEvent*) {
     p.setPen(palette().text().color());
     const QRect text(row + 4, y, width() - row - 4, row);
     p.drawText(text, Qt::AlignLeft | Qt::AlignVCenter, m.name);
-    const QString v = m.colour == models::MetricLight::Colour::None ? QStringLiteral("\u2013")
-                                                                     : QStringLiteral("%1 %").arg(m.value, 0, 'f', 1);
+    const QString v = m.colour == models::MetricLight::Colour::None
+                          ? QStringLiteral("\u2013")
+                          : QStringLiteral("%1 %").arg(QLocale().toString(m.value, 'f', 1));
     p.drawText(text.adjusted(nameW, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter, v);
     p.setPen(palette().mid().color().darker(150));
     p.drawText(text.adjusted(nameW + valueW, 0, 0, 0), Qt::AlignLeft | Qt::AlignVCenter,

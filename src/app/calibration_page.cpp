@@ -6,11 +6,13 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QVBoxLayout>
 
 #include "calibration_indicators.h"
 #include "calibration_projection_view.h"
+#include "core_text.h"
 #include "calibration_wizard.h"
 #include "source_manager.h"
 
@@ -20,7 +22,7 @@ using models::CalibrationWizard;
 using Step = CalibrationWizard::Step;
 
 namespace {
-QString num(double v, int decimals = 2) { return QString::number(v, 'f', decimals); }
+QString num(double v, int decimals = 2) { return QLocale().toString(v, 'f', decimals); }
 }  // namespace
 
 CalibrationPage::CalibrationPage(models::ProjectModel* project, models::SourceManager* sources, QWidget* parent)
@@ -195,10 +197,12 @@ void CalibrationPage::refreshReview() {
   const auto comp = [&](int k) {
     return c.offset_known[static_cast<std::size_t>(k)] ? num(c.offset[k]) : tr("unknown (rotation axis)");
   };
-  QString text = tr("<b>Model:</b> %1 (%2 samples)<br><i>%3</i><br>")
-                     .arg(QString::fromUtf8(lodestone::model_key(c.model).data()))
-                     .arg(r->samples)
-                     .arg(QString::fromStdString(r->reason).toHtmlEscaped());
+  QString text =
+      tr("<b>Model:</b> %1 (%2 samples)<br><i>%3</i><br>")
+          .arg(QString::fromUtf8(lodestone::model_key(c.model).data()))
+          .arg(r->samples)
+          .arg((r->reason_message.key[0] ? models::translated(r->reason_message) : QString::fromStdString(r->reason))
+                   .toHtmlEscaped());
   text += tr("<b>Offset (\u00b5T):</b> x' %1, y' %2, z' %3<br>").arg(comp(0), comp(1), comp(2));
   text += tr("<b>Field:</b> %1 \u00b5T<br>").arg(num(c.field_ut));
   text += tr("<b>Soft-iron matrix:</b><br><tt>");

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -77,7 +78,7 @@ void CalibrationProjectionView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(palette().midlight().color(), std::abs(v) < 1e-9 ? 1.2 : 0.5));
     p.drawLine(QPointF(x, box.top()), QPointF(x, box.bottom()));
     p.setPen(palette().text().color());
-    const QString s = QString::number(v, 'g', 4);
+    const QString s = QLocale().toString(v, 'g', 4);
     p.drawText(QPointF(x - fm.horizontalAdvance(s) / 2.0, box.bottom() + fm.ascent() + 2), s);
   }
   for (double v = std::ceil(y0 / step) * step; v <= y0 + span; v += step) {
@@ -85,7 +86,7 @@ void CalibrationProjectionView::paintEvent(QPaintEvent*) {
     p.setPen(QPen(palette().midlight().color(), std::abs(v) < 1e-9 ? 1.2 : 0.5));
     p.drawLine(QPointF(box.left(), y), QPointF(box.right(), y));
     p.setPen(palette().text().color());
-    const QString s = QString::number(v, 'g', 4);
+    const QString s = QLocale().toString(v, 'g', 4);
     p.drawText(QPointF(box.left() - fm.horizontalAdvance(s) - 4, y + fm.ascent() / 2.0 - 1), s);
   }
   p.setPen(palette().mid().color());

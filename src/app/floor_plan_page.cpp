@@ -8,16 +8,17 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QMessageBox>
-#include <QSlider>
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QItemSelectionModel>
 #include <QLabel>
+#include <QLocale>
 #include <QMenu>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QScrollBar>
 #include <QSignalBlocker>
+#include <QSlider>
 #include <QSortFilterProxyModel>
 #include <QSplitter>
 #include <QStandardItemModel>
@@ -216,7 +217,7 @@ void FloorPlanPage::syncFromModel() {
     diffSummary_->setText(tr("%1 of %2 cells changed by more than %3 %4")
                               .arg(heatmap_->changedCells().size())
                               .arg(heatmap_->comparedCellCount())
-                              .arg(heatmap_->changeThreshold(), 0, 'f', 1)
+                              .arg(QLocale().toString(heatmap_->changeThreshold(), 'f', 1))
                               .arg(models::fieldUnit()));
   else
     diffSummary_->clear();
@@ -338,11 +339,12 @@ void FloorPlanPage::updateComponentList() {
 
 void FloorPlanPage::showHover(const QPointF& site) {
   const double v = heatmap_->valueAt(site);
-  QString text = tr("x %1 m, y %2 m").arg(site.x(), 0, 'f', 2).arg(site.y(), 0, 'f', 2);
+  QString text =
+      tr("x %1 m, y %2 m").arg(QLocale().toString(site.x(), 'f', 2)).arg(QLocale().toString(site.y(), 'f', 2));
   if (std::isfinite(v))
     text += tr(" \u2014 %1 = %2 %3")
                 .arg(models::componentLabel(heatmap_->component()))
-                .arg(v, 0, 'f', 1)
+                .arg(QLocale().toString(v, 'f', 1))
                 .arg(models::fieldUnit());
   readout_->setText(text);
 }

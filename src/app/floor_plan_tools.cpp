@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineF>
+#include <QLocale>
 #include <QPushButton>
 #include <QShortcut>
 #include <QSignalBlocker>
@@ -373,14 +374,17 @@ void FloorPlanTools::updateScaleCheck() {
     scaleCheck_->setText(tr("The two points are less than a pixel apart."));
     return;
   }
-  QString text = tr("%1 px \u2192 %2 m/px").arg(c.length_px, 0, 'f', 0).arg(c.metres_per_pixel, 0, 'g', 4);
+  QString text = tr("%1 px \u2192 %2 m/px")
+                     .arg(QLocale().toString(c.length_px, 'f', 0))
+                     .arg(QLocale().toString(c.metres_per_pixel, 'g', 4));
   if (c.short_reference()) {
     QStringList why;
     if (c.shorter_than_5m) why << tr("under 5 m");
-    if (c.shorter_than_10pct) why << tr("%1 % of the plan width").arg(c.plan_fraction * 100.0, 0, 'f', 0);
+    if (c.shorter_than_10pct)
+      why << tr("%1 % of the plan width").arg(QLocale().toString(c.plan_fraction * 100.0, 'f', 0));
     text += tr(" \u2014 short reference (%1): one pixel of click error is %2 % of the scale; use a long wall.")
                 .arg(why.join(tr(", ")))
-                .arg(c.click_error_fraction * 100.0, 0, 'f', 1);
+                .arg(QLocale().toString(c.click_error_fraction * 100.0, 'f', 1));
     scaleCheck_->setStyleSheet(QStringLiteral("color: #b35900; font-weight: bold;"));
   } else {
     scaleCheck_->setStyleSheet(QString());
@@ -425,8 +429,8 @@ void FloorPlanTools::updateFromModel() {
   const bool needsScale = plan_->hasPlanImage() && !plan_->isScaled();
   if (plan_->isScaled())
     scaleLabel_->setText(tr("Plan scale: %1 m/px (%2 px/m)")
-                             .arg(plan_->metresPerPixel(), 0, 'g', 4)
-                             .arg(1.0 / plan_->metresPerPixel(), 0, 'f', 1));
+                             .arg(QLocale().toString(plan_->metresPerPixel(), 'g', 4))
+                             .arg(QLocale().toString(1.0 / plan_->metresPerPixel(), 'f', 1)));
   else
     scaleLabel_->setText(plan_->hasPlanImage() ? tr("<b>Scale not set</b>: use Scale before drawing")
                                                : tr("No plan image"));

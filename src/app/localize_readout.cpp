@@ -12,6 +12,7 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -28,8 +29,8 @@ using lodestone::Component;
 constexpr std::array<Component, 6> kRows = {Component::F, Component::H, Component::V,
                                             Component::Xs, Component::Ys, Component::Zs};
 
-QString ut(double v) { return std::isfinite(v) ? QString::number(v, 'f', 1) : QStringLiteral("\u2014"); }
-QString metres(double v) { return QObject::tr("%1 m").arg(v, 0, 'f', 2); }
+QString ut(double v) { return std::isfinite(v) ? QLocale().toString(v, 'f', 1) : QStringLiteral("\u2014"); }
+QString metres(double v) { return QObject::tr("%1 m").arg(QLocale().toString(v, 'f', 2)); }
 
 QLabel* valueLabel(QWidget* parent) {
   auto* l = new QLabel(QStringLiteral("\u2014"), parent);
@@ -150,10 +151,11 @@ void LocalizeReadout::refresh() {
   const models::LiveSnapshot& s = model_->snapshot();
   database_->setText(tr("%1, %n cell(s); comparing %2, \u03c3 %3 \u00b5T", nullptr, model_->fingerprintCount())
                          .arg(model_->databaseName(), model_->activeLabel())
-                         .arg(model_->sigma(), 0, 'f', 1));
+                         .arg(QLocale().toString(model_->sigma(), 'f', 1)));
   samples_->setText(s.rejected ? tr("%1 (%2 not localized)").arg(s.samples).arg(s.rejected) : QString::number(s.samples));
-  rate_->setText(s.rateHz > 0 ? tr("%1 Hz").arg(s.rateHz, 0, 'f', 1) : QStringLiteral("\u2014"));
-  cost_->setText(s.costMicros > 0 ? tr("%1 \u00b5s per sample").arg(s.costMicros, 0, 'f', 1) : QStringLiteral("\u2014"));
+  rate_->setText(s.rateHz > 0 ? tr("%1 Hz").arg(QLocale().toString(s.rateHz, 'f', 1)) : QStringLiteral("\u2014"));
+  cost_->setText(s.costMicros > 0 ? tr("%1 \u00b5s per sample").arg(QLocale().toString(s.costMicros, 'f', 1))
+                                  : QStringLiteral("\u2014"));
   const auto used = lodestone::components_for(model_->activeSet(), true);
   const auto usedDb = lodestone::components_for(model_->activeSet(), false);
   for (int r = 0; r < table_->rowCount(); ++r) {
@@ -179,13 +181,15 @@ void LocalizeReadout::refresh() {
     fit_->setStyleSheet(QStringLiteral("background: palette(window); border: 1px solid palette(mid);"));
     return;
   }
-  position_->setText(tr("x %1, y %2 m").arg(s.position.x(), 0, 'f', 2).arg(s.position.y(), 0, 'f', 2));
+  position_->setText(tr("x %1, y %2 m")
+                         .arg(QLocale().toString(s.position.x(), 'f', 2))
+                         .arg(QLocale().toString(s.position.y(), 'f', 2)));
   bestCell_->setText(s.mapRoom.isEmpty() ? tr("(%1, %2)").arg(s.mapPosition.x()).arg(s.mapPosition.y())
                                          : tr("(%1, %2) in %3").arg(s.mapPosition.x()).arg(s.mapPosition.y()).arg(s.mapRoom));
   ellipse_->setText(tr("semi-axes %1 \u00d7 %2 m, %3\u00b0")
-                        .arg(s.ellipse.semiMajor, 0, 'f', 2)
-                        .arg(s.ellipse.semiMinor, 0, 'f', 2)
-                        .arg(s.ellipse.angleRad * 180.0 / std::numbers::pi, 0, 'f', 0));
+                        .arg(QLocale().toString(s.ellipse.semiMajor, 'f', 2))
+                        .arg(QLocale().toString(s.ellipse.semiMinor, 'f', 2))
+                        .arg(QLocale().toString(s.ellipse.angleRad * 180.0 / std::numbers::pi, 'f', 0)));
   if (s.errorCount > 0 && s.truth) {
     error_->setText(metres(s.error));
     meanError_->setText(tr("%1 over %n sample(s)", nullptr, static_cast<int>(s.errorCount)).arg(metres(s.meanError)));
@@ -195,10 +199,12 @@ void LocalizeReadout::refresh() {
   }
   if (s.offMap) {
     fit_->setText(tr("\u26a0 Off the map: even the best match is %1 \u03c3 away. Outside the surveyed area, "
-                     "an uncalibrated sensor, or a changed room?").arg(s.worstDeviation, 0, 'f', 1));
+                     "an uncalibrated sensor, or a changed room?")
+                      .arg(QLocale().toString(s.worstDeviation, 'f', 1)));
     fit_->setStyleSheet(QStringLiteral("background: #fde2e1; color: #8a1c1c; border: 1px solid #d9534f;"));
   } else {
-    fit_->setText(tr("\u2713 The reading fits the map: best match within %1 \u03c3.").arg(s.worstDeviation, 0, 'f', 1));
+    fit_->setText(tr("\u2713 The reading fits the map: best match within %1 \u03c3.")
+                      .arg(QLocale().toString(s.worstDeviation, 'f', 1)));
     fit_->setStyleSheet(QStringLiteral("background: #e3f4e4; color: #1e5e24; border: 1px solid #7cbf80;"));
   }
 }

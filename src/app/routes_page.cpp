@@ -12,16 +12,17 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QLocale>
 #include <QPainterPath>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QTableView>
-#include <QVBoxLayout>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QValueAxis>
+#include <QVBoxLayout>
 
 #include "component_names.h"
 #include "floor_plan_model.h"
@@ -253,7 +254,9 @@ void RoutesPage::drawProfile() {
   x_->applyNiceNumbers();
   y_->setTitleText(tr("%1 [%2]").arg(models::componentLabel(comp), models::fieldUnit()));
   chart_->chart()->setTitle(tr("%1 along the route").arg(models::componentLabel(comp)));
-  auto fmt = [](const std::optional<double>& v) { return v ? QString::number(*v, 'f', 2) : QStringLiteral("\u2013"); };
+  auto fmt = [](const std::optional<double>& v) {
+    return v ? QLocale().toString(*v, 'f', 2) : QStringLiteral("\u2013");
+  };
   if (route.isEmpty()) {
     correlation_->setText(model_->profilePoints() == 0 && model_->walkIndex() >= 0
                               ? tr("No route point lies within %1 m of a fingerprint.").arg(model_->matchDistance())

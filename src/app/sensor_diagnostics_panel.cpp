@@ -11,11 +11,12 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
-#include <QTabWidget>
 #include <QTableView>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include "component_names.h"
@@ -83,7 +84,7 @@ QWidget* SensorDiagnosticsPanel::buildStaticTab() {
   samples_->setSuffix(tr(" samples"));
   label_ = new QLineEdit(w);
   label_->setObjectName(QStringLiteral("staticLabel"));
-  label_->setPlaceholderText(tr("what is tested, e.g. \u201cdesk, no hand contact\u201d"));
+  label_->setPlaceholderText(tr("what is tested, e.g. “desk, no hand contact”"));
   staticStart_ = new QPushButton(tr("Start"), w);
   staticStart_->setObjectName(QStringLiteral("staticStart"));
   staticCancel_ = new QPushButton(tr("Cancel"), w);
@@ -337,17 +338,17 @@ void SensorDiagnosticsPanel::updateInterference() {
   }
   if (r->phase != diag::InterferencePhase::Baseline)
     deviation_->setText(tr("Deviation %1 %2 (max %3 %2); baseline F %4 \u00b1 %5 %2")
-                            .arg(r->deviation_ut, 0, 'f', 2)
+                            .arg(QLocale().toString(r->deviation_ut, 'f', 2))
                             .arg(u)
-                            .arg(r->max_deviation_ut, 0, 'f', 2)
-                            .arg(r->baseline[lodestone::Component::F].mean_ut, 0, 'f', 2)
-                            .arg(r->baseline[lodestone::Component::F].sd_ut, 0, 'f', 2));
+                            .arg(QLocale().toString(r->max_deviation_ut, 'f', 2))
+                            .arg(QLocale().toString(r->baseline[lodestone::Component::F].mean_ut, 'f', 2))
+                            .arg(QLocale().toString(r->baseline[lodestone::Component::F].sd_ut, 'f', 2)));
   updateRange();
 }
 
 void SensorDiagnosticsPanel::updateRange() {
   const double cm = interference_->rangeCm(speed_->value(), contact_->value());
-  range_->setText(std::isfinite(cm) ? tr("range \u2248 %1 cm").arg(cm, 0, 'f', 1)
+  range_->setText(std::isfinite(cm) ? tr("range \u2248 %1 cm").arg(QLocale().toString(cm, 'f', 1))
                                     : tr("range: needs an event, a speed and a contact time"));
 }
 

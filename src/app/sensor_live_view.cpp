@@ -7,13 +7,14 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
-#include <QVBoxLayout>
+#include <QLocale>
 #include <QtCharts/QChart>
 #include <QtCharts/QChartView>
 #include <QtCharts/QLegend>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
+#include <QVBoxLayout>
 
 #include "component_names.h"
 #include "sensor_monitor_model.h"
@@ -185,7 +186,8 @@ void SensorLiveView::redraw() {
                                                   lodestone::Component::Hs};
   for (size_t i = 0; i < shown.size(); ++i) {
     const double x = lodestone::value(v, shown[i]);
-    values_[i]->setText(monitor_->hasSample() && std::isfinite(x) ? QString::number(x, 'f', 2) : QStringLiteral("\u2014"));
+    values_[i]->setText(monitor_->hasSample() && std::isfinite(x) ? QLocale().toString(x, 'f', 2)
+                                                                  : QStringLiteral("\u2014"));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <functional>
 
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -74,7 +75,7 @@ void SlamMapView::paintEvent(QPaintEvent*) {
   const QRectF left(all.left(), all.top(), all.width() / 2, all.height());
   const QRectF right(all.left() + all.width() / 2, all.top(), all.width() / 2, all.height());
   auto title = [](const QString& name, double ate) {
-    return ate >= 0 ? tr("%1 \u2014 ATE %2 m").arg(name).arg(ate, 0, 'f', 2) : name;
+    return ate >= 0 ? tr("%1 \u2014 ATE %2 m").arg(name).arg(QLocale().toString(ate, 'f', 2)) : name;
   };
   drawPanel(p, left, title(tr("Odometry only"), data_.ateOdometry), odoWorld, span, false);
   drawPanel(p, right, title(tr("RatSLAM experience map"), data_.ateRatslam), mapWorld, span, true);
@@ -135,7 +136,7 @@ void SlamMapView::drawPanel(QPainter& p, const QRectF& area, const QString& titl
     p.drawLine(QPointF(px, plot.top()), QPointF(px, plot.bottom()));
     p.setPen(text);
     p.drawText(QRectF(px - 30, plot.bottom() + 2, 60, fm.height()), Qt::AlignHCenter | Qt::AlignTop,
-               QString::number(gx, 'f', step < 1 ? 1 : 0));
+               QLocale().toString(gx, 'f', step < 1 ? 1 : 0));
   }
   for (double gy = std::ceil(y0 / step) * step; gy <= y0 + span + 1e-9; gy += step) {
     const double py = map({0, gy}).y();
@@ -143,7 +144,7 @@ void SlamMapView::drawPanel(QPainter& p, const QRectF& area, const QString& titl
     p.drawLine(QPointF(plot.left(), py), QPointF(plot.right(), py));
     p.setPen(text);
     p.drawText(QRectF(plot.left() - leftM + fm.height(), py - fm.height() / 2.0, leftM - fm.height() - 4, fm.height()),
-               Qt::AlignRight | Qt::AlignVCenter, QString::number(gy, 'f', step < 1 ? 1 : 0));
+               Qt::AlignRight | Qt::AlignVCenter, QLocale().toString(gy, 'f', step < 1 ? 1 : 0));
   }
   p.setPen(QPen(text, 1));
   p.setBrush(Qt::NoBrush);

@@ -12,6 +12,7 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLocale>
 #include <QPushButton>
 #include <QScrollArea>
 #include <QTimer>
@@ -335,7 +336,7 @@ void SlamPage::refreshNow() {
   templates_->setSeries(m.templates, m.falseTemplates, r.has_truth);
   experiences_->setSeries(m.experiences, m.falseExperiences, r.has_truth);
   poseCells_->setPixmap(QPixmap::fromImage(model_->poseCellImage().scaled(kPoseCellPx, kPoseCellPx)));
-  auto num = [](double v) { return std::isfinite(v) ? QString::number(v, 'f', 2) : QStringLiteral("\u2013"); };
+  auto num = [](double v) { return std::isfinite(v) ? QLocale().toString(v, 'f', 2) : QStringLiteral("\u2013"); };
   QString text = tr("step %1 of %2\ntemplates %3\nexperiences %4\nlinks %5\nloop closures %6")
                      .arg(model_->position()).arg(model_->input().size())
                      .arg(r.templates).arg(r.experiences).arg(r.links).arg(r.loop_closures);

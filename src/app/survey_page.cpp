@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include <QDateTime>
 #include <QAction>
+#include <QDateTime>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -14,6 +14,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -89,7 +90,8 @@ SurveyPage::SurveyPage(models::ProjectModel* project, models::SourceManager* sou
     capture_->setRange(0, wanted);
     capture_->setValue(got);
     const auto left = survey_->session()->secondsLeft();
-    capture_->setFormat(left ? tr("%v / %m samples, %1 s left").arg(std::ceil(*left), 0, 'f', 0) : tr("%v / %m samples"));
+    capture_->setFormat(left ? tr("%v / %m samples, %1 s left").arg(QLocale().toString(std::ceil(*left), 'f', 0))
+                             : tr("%v / %m samples"));
   });
   auto captureEnded = [this] {
     holdStill_->setVisible(false);

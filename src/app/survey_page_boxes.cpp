@@ -6,6 +6,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLocale>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
@@ -112,7 +113,7 @@ void SurveyPage::updateCell() {
   }
   const QModelIndex i = survey_->index(row);
   const QPointF c = survey_->centreOf(row);
-  QString text = tr("Cell at (%1, %2) m").arg(c.x(), 0, 'f', 2).arg(c.y(), 0, 'f', 2);
+  QString text = tr("Cell at (%1, %2) m").arg(QLocale().toString(c.x(), 'f', 2)).arg(QLocale().toString(c.y(), 'f', 2));
   const auto* site = project_->currentSite();
   const int k = site ? project_->fingerprintRow(project_->currentSiteIndex(),
                                                survey_->data(i, SurveyModel::FingerprintIdRole).toLongLong())
@@ -121,16 +122,17 @@ void SurveyPage::updateCell() {
     const lodestone::Fingerprint& fp = site->fingerprints[static_cast<size_t>(k)];
     using lodestone::Component;
     text += tr("\nF %1 \u00b5T (sd %2)\nX' %3, Y' %4, Z' %5 \u00b5T\n%6 samples, largest sd %7 \u00b5T%8\n%9, %10")
-                .arg(lodestone::value(fp.mean, Component::F), 0, 'f', 2)
-                .arg(lodestone::value(fp.stddev, Component::F), 0, 'f', 2)
-                .arg(lodestone::value(fp.mean, Component::Xs), 0, 'f', 1)
-                .arg(lodestone::value(fp.mean, Component::Ys), 0, 'f', 1)
-                .arg(lodestone::value(fp.mean, Component::Zs), 0, 'f', 1)
+                .arg(QLocale().toString(lodestone::value(fp.mean, Component::F), 'f', 2))
+                .arg(QLocale().toString(lodestone::value(fp.stddev, Component::F), 'f', 2))
+                .arg(QLocale().toString(lodestone::value(fp.mean, Component::Xs), 'f', 1))
+                .arg(QLocale().toString(lodestone::value(fp.mean, Component::Ys), 'f', 1))
+                .arg(QLocale().toString(lodestone::value(fp.mean, Component::Zs), 'f', 1))
                 .arg(fp.sample_count)
-                .arg(survey_->data(i, SurveyModel::WorstSdRole).toDouble(), 0, 'f', 2)
+                .arg(QLocale().toString(survey_->data(i, SurveyModel::WorstSdRole).toDouble(), 'f', 2))
                 .arg(state == SurveyModel::CellState::Warned ? tr(" \u2014 unstable") : QString())
                 .arg(QString::fromStdString(fp.sensor_id))
-                .arg(QDateTime::fromSecsSinceEpoch(static_cast<qint64>(fp.timestamp)).toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
+                .arg(QDateTime::fromSecsSinceEpoch(static_cast<qint64>(fp.timestamp))
+                         .toString(QStringLiteral("yyyy-MM-dd HH:mm:ss")));
     if (!note_->hasFocus()) note_->setText(QString::fromStdString(fp.note));
   } else {
     text += state == SurveyModel::CellState::Capturing ? tr("\nCapturing\u2026") : tr("\nNot captured yet.");

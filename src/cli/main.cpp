@@ -1,5 +1,6 @@
 // lodestone-cli: dispatches to one verb per file. Errors from the core and io layers end as one
 // clear line on stderr with exit code 1; usage errors print the verb's usage with exit code 2.
+#include <QLocale>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -51,6 +52,9 @@ int main(int argc, char** argv) {
   struct GuiShutdown {
     ~GuiShutdown() { shutdown_gui_application(); }
   } gui_shutdown;
+  // Output is a machine contract (JSON, CSV, PDFs checked against them): numbers in the C locale
+  // whatever the surveyor's LANG, also where the shared report code formats them with QLocale().
+  QLocale::setDefault(QLocale::c());
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
     print_overview(std::cout);

@@ -6,6 +6,8 @@
 #include <limits>
 #include <ostream>
 
+#include <QLocale>
+
 #include "component_names.h"
 #include "io/file_access.h"
 #include "source_manager.h"
@@ -17,7 +19,7 @@ namespace diag = lodestone::diagnostics;
 namespace {
 constexpr qint64 kUpdateMs = 100;
 QString number(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("\u2014");
+  return std::isfinite(v) ? QLocale().toString(v, 'f', decimals) : QStringLiteral("\u2014");
 }
 }  // namespace
 
@@ -64,7 +66,8 @@ QVariant DiagnosticsInterferenceModel::headerData(int section, Qt::Orientation o
     case EndCol: return tr("End (s)");
     case DurationCol: return tr("Duration (s)");
     case PeakCol: return tr("Peak deviation (%1)").arg(u);
-    case PeakFCol: return tr("\u0394F at peak (%1)").arg(u);
+    case PeakFCol:
+      return tr("ΔF at peak (%1)").arg(u);
     default: return {};
   }
 }

@@ -7,6 +7,7 @@
 
 #include <QDateTime>
 #include <QFileInfo>
+#include <QLocale>
 
 #include "component_names.h"
 #include "diagnostics/static_test_json.h"
@@ -20,7 +21,7 @@ namespace diag = lodestone::diagnostics;
 namespace {
 
 QString number(double v, int decimals) {
-  return std::isfinite(v) ? QString::number(v, 'f', decimals) : QStringLiteral("\u2014");
+  return std::isfinite(v) ? QLocale().toString(v, 'f', decimals) : QStringLiteral("\u2014");
 }
 
 std::filesystem::path toPath(const QString& p) { return std::filesystem::path(p.toStdU16String()); }
@@ -61,7 +62,8 @@ QVariant DiagnosticsStaticTestModel::data(const QModelIndex& index, int role) co
   if (role == Qt::ToolTipRole && index.column() == ShiftCol) {
     const diag::ComponentComparison* cmp = comparison_.find(c);
     if (cmp && std::isfinite(cmp->z))
-      return tr("%1 standard errors: above about 3 the shift is more than sensor noise.").arg(cmp->z, 0, 'f', 1);
+      return tr("%1 standard errors: above about 3 the shift is more than sensor noise.")
+          .arg(QLocale().toString(cmp->z, 'f', 1));
     return {};
   }
   if (role != Qt::DisplayRole) return {};

@@ -6,6 +6,7 @@
 #include <exception>
 #include <limits>
 
+#include <QLocale>
 #include <QStringList>
 
 #include "component_names.h"
@@ -83,7 +84,7 @@ QVariant EvaluationModel::data(const QModelIndex& index, int role) const {
   switch (role) {
     case Qt::DisplayRole:
       if (!std::isfinite(v)) return QStringLiteral("\u2014");
-      return QString::number(v, 'f', index.row() >= Within1m ? 1 : 2);
+      return QLocale().toString(v, 'f', index.row() >= Within1m ? 1 : 2);
     case RawValueRole: return v;
     case Qt::TextAlignmentRole: return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     case Qt::ToolTipRole:

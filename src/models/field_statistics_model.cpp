@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <QLocale>
+
 #include "component_names.h"
 #include "project_model.h"
 #include "survey/project.h"
@@ -55,7 +57,7 @@ QVariant FieldStatisticsModel::data(const QModelIndex& index, int role) const {
     case Qt::DisplayRole:
       if (index.column() == Count) return s.n;
       if (!std::isfinite(v)) return QStringLiteral("\u2014");
-      return QString::number(v, 'f', 2);
+      return QLocale().toString(v, 'f', 2);
     case RawValueRole: return v;
     case Qt::TextAlignmentRole: return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     case Qt::ToolTipRole: return componentDescription(component(index.row()));

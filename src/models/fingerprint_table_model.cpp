@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <QLocale>
 #include <QPointF>
 
 #include "component_names.h"
@@ -58,7 +59,7 @@ QVariant FingerprintTableModel::data(const QModelIndex& index, int role) const {
       if (col == Samples) return fp.sample_count;
       const double v = rawValue(fp, col);
       if (!std::isfinite(v)) return QStringLiteral("\u2014");
-      return QString::number(v, 'f', (col == X || col == Y) ? 2 : (col == StdF ? 2 : 1));
+      return QLocale().toString(v, 'f', (col == X || col == Y) ? 2 : (col == StdF ? 2 : 1));
     }
     case RawValueRole:
       if (col == Room) return QString::fromStdString(fp.room);
@@ -103,7 +104,8 @@ QVariant FingerprintTableModel::headerData(int section, Qt::Orientation orientat
     case Ys: return tr("Y' [%1]").arg(ut);
     case Zs: return tr("Z' [%1]").arg(ut);
     case Hs: return tr("H' [%1]").arg(ut);
-    case StdF: return tr("\u03c3F [%1]").arg(ut);
+    case StdF:
+      return tr("σF [%1]").arg(ut);
     default: return {};
   }
 }

@@ -8,6 +8,7 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QLocale>
 #include <QUndoStack>
 
 #if LODESTONE_HAVE_QTPDF
@@ -155,7 +156,7 @@ bool PlanEditor::setScale(const QPointF& aPx, const QPointF& bPx, double metres,
   QUndoStack* stack = project_->undoStack();
   const int before = stack->index();
   stack->push(new ReframeSiteCommand(project_, index, plan, lodestone::with_scale(plan, mpp),
-                                     tr("Set plan scale to %1 m/px").arg(mpp, 0, 'g', 4)));
+                                     tr("Set plan scale to %1 m/px").arg(QLocale().toString(mpp, 'g', 4))));
   if (stack->index() == before) {
     setError(error, tr("The new scale could not be recorded."));
     return false;
@@ -203,7 +204,7 @@ bool PlanEditor::setAxis(const QPointF& alongXPx, QString* error) {
   QUndoStack* stack = project_->undoStack();
   const int before = stack->index();
   stack->push(new ReframeSiteCommand(project_, project_->currentSiteIndex(), plan, lodestone::with_rotation(plan, degrees),
-                                     tr("Turn the site x axis to %1\u00b0").arg(degrees, 0, 'f', 1)));
+                                     tr("Turn the site x axis to %1\u00b0").arg(QLocale().toString(degrees, 'f', 1))));
   if (stack->index() == before) {
     setError(error, tr("The new axis direction could not be recorded."));
     return false;

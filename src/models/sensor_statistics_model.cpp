@@ -3,6 +3,7 @@
 
 #include <QBrush>
 #include <QColor>
+#include <QLocale>
 
 #include "protocols/parse_stats.h"
 #include "sensor_monitor_model.h"
@@ -72,10 +73,10 @@ void SensorStatisticsModel::update() {
   row(tr("Source"), sm->hasSource() ? sm->sourceId() : QStringLiteral("\u2014"));
   row(tr("Protocol"), st.protocol.isEmpty() ? QStringLiteral("\u2014") : st.protocol);
   row(tr("Samples"), QString::number(st.samples));
-  row(tr("Rate (Hz)"), QString::number(st.rate_hz, 'f', 1));
+  row(tr("Rate (Hz)"), QLocale().toString(st.rate_hz, 'f', 1));
   const bool stale = state == State::Streaming && st.last_sample_age_s > kStaleS;
   row(tr("Last sample (s ago)"),
-      st.last_sample_age_s < 0.0 ? QStringLiteral("\u2014") : QString::number(st.last_sample_age_s, 'f', 1), stale);
+      st.last_sample_age_s < 0.0 ? QStringLiteral("\u2014") : QLocale().toString(st.last_sample_age_s, 'f', 1), stale);
   row(tr("Gaps"), QString::number(st.gaps), st.gaps > 0);
   row(tr("Dropped (estimated)"), QString::number(st.dropped), st.dropped > 0);
   if (st.bytes > 0) row(tr("Bytes received"), QString::number(st.bytes));

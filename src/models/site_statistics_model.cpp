@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include <QLocale>
+
 #include "component_names.h"
 #include "project_model.h"
 #include "survey/project.h"
@@ -66,8 +68,8 @@ QVariant SiteStatisticsModel::data(const QModelIndex& index, int role) const {
       if (!std::isfinite(v)) return QStringLiteral("\u2014");
       const int summary = index.row() - componentRowCount();
       if (summary == Fingerprints || summary == SurveyedCells) return QString::number(static_cast<int>(v));
-      if (summary == SurveyedArea || summary == RoomArea) return QString::number(v, 'f', 1);
-      return QString::number(v, 'f', 2);
+      if (summary == SurveyedArea || summary == RoomArea) return QLocale().toString(v, 'f', 1);
+      return QLocale().toString(v, 'f', 2);
     }
     case RawValueRole: return v;
     case Qt::TextAlignmentRole: return QVariant(Qt::AlignRight | Qt::AlignVCenter);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include <QLocale>
 #include <QUndoStack>
 
 #include "capture_session.h"
@@ -19,7 +20,7 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 QString cellName(const QPointF& c) {
-  return SurveyModel::tr("(%1, %2) m").arg(c.x(), 0, 'f', 2).arg(c.y(), 0, 'f', 2);
+  return SurveyModel::tr("(%1, %2) m").arg(QLocale().toString(c.x(), 'f', 2)).arg(QLocale().toString(c.y(), 'f', 2));
 }
 }  // namespace
 
@@ -231,16 +232,16 @@ void SurveyModel::onCompleted(const lodestone::Fingerprint& captured,
   if (check.stable) {
     text = tr("Captured %1: F = %2 \u00b5T, largest sd %3 \u00b5T.")
                .arg(cellName(centreOf(row)))
-               .arg(lodestone::value(fp.mean, lodestone::Component::F), 0, 'f', 2)
-               .arg(check.worst_sd_ut, 0, 'f', 2);
+               .arg(QLocale().toString(lodestone::value(fp.mean, lodestone::Component::F), 'f', 2))
+               .arg(QLocale().toString(check.worst_sd_ut, 'f', 2));
   } else {
     text = tr("Unstable capture at %1: the sd of %2 is %3 \u00b5T (limit %4 \u00b5T). The sensor moved or "
               "something interfered; re-capture the cell.")
                .arg(cellName(centreOf(row)))
                .arg(QString::fromUtf8(lodestone::component_name(check.worst).data(),
                                       static_cast<int>(lodestone::component_name(check.worst).size())))
-               .arg(check.worst_sd_ut, 0, 'f', 2)
-               .arg(stability_.max_sd_ut, 0, 'f', 2);
+               .arg(QLocale().toString(check.worst_sd_ut, 'f', 2))
+               .arg(QLocale().toString(stability_.max_sd_ut, 'f', 2));
   }
   emit message(text);
   emit captureFinished(row, check.stable, text);

@@ -2,6 +2,7 @@
 #include "undo_commands.h"
 
 #include <QCoreApplication>
+#include <QLocale>
 
 #include "project_model.h"
 
@@ -9,7 +10,9 @@ namespace lodestone::models {
 
 namespace {
 QString cellText(const lodestone::Fingerprint& fp) {
-  return QCoreApplication::translate("Survey", "(%1, %2) m").arg(fp.position.x, 0, 'f', 2).arg(fp.position.y, 0, 'f', 2);
+  return QCoreApplication::translate("Survey", "(%1, %2) m")
+      .arg(QLocale().toString(fp.position.x, 'f', 2))
+      .arg(QLocale().toString(fp.position.y, 'f', 2));
 }
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include <QFontMetricsF>
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -23,7 +24,7 @@ double nice_step(double span, int max_ticks) {
 namespace {
 QString tick_text(double v, double step) {
   const int decimals = step >= 1.0 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
-  return QString::number(std::abs(v) < step * 1e-6 ? 0.0 : v, 'f', decimals);
+  return QLocale().toString(std::abs(v) < step * 1e-6 ? 0.0 : v, 'f', decimals);
 }
 }  // namespace
 

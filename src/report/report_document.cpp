@@ -3,6 +3,7 @@
 
 #include <QCoreApplication>
 #include <QFile>
+#include <QLocale>
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
@@ -112,12 +113,12 @@ QString set_label(ComponentSet set, bool tilt) {
   return {};
 }
 
-QString number_m(double v) { return QString::number(v, 'f', 2); }
-QString number_pct(double v) { return QString::number(v, 'f', 1); }
+QString number_m(double v) { return QLocale().toString(v, 'f', 2); }
+QString number_pct(double v) { return QLocale().toString(v, 'f', 1); }
 
 QString settings_label(const EvaluationReport& rep, const SiteReport& site) {
   return tr("sigma %1 \u00b5T, protocol %2, estimate %3, database %4 (%5 fingerprints)")
-      .arg(rep.settings.sigma_ut, 0, 'f', 2)
+      .arg(QLocale().toString(rep.settings.sigma_ut, 'f', 2))
       .arg(qs(protocol_key(rep.settings.protocol)), qs(estimate_method_key(rep.settings.method)), qs(site.name))
       .arg(site.fingerprints);
 }
@@ -193,10 +194,11 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
   h += QStringLiteral("<p>%1</p>")
            .arg(esc(tr("Algorithm 1 with the Gaussian kernel exp(-(z - z_db)^2 / (2 sigma^2)); sigma %1 \u00b5T; "
                        "feasibility protocol %2 (%3); estimate %4; route points every %5.")
-                        .arg(st.sigma_ut, 0, 'f', 2)
+                        .arg(QLocale().toString(st.sigma_ut, 'f', 2))
                         .arg(qs(protocol_key(st.protocol)),
-                             st.protocol == Protocol::LeaveOneOut ? tr("each test fingerprint left out of the database")
-                                                                  : tr("each test fingerprint kept in the database, as the paper"),
+                             st.protocol == Protocol::LeaveOneOut
+                                 ? tr("each test fingerprint left out of the database")
+                                 : tr("each test fingerprint kept in the database, as the paper"),
                              qs(estimate_method_key(st.method)),
                              st.route_every_s > 0 ? tr("%1 s").arg(st.route_every_s) : tr("sample"))));
   int fig = 0;
@@ -239,10 +241,13 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
     }
     for (const RouteReport& r : s.routes) {
       const QString route = qs(r.table.walk_name);
-      const QString rsettings = tr("route %1, sigma %2 \u00b5T, estimate %3, points every %4, database %5 (%6 fingerprints)")
-                                    .arg(route).arg(st.sigma_ut, 0, 'f', 2).arg(qs(estimate_method_key(st.method)),
-                                         st.route_every_s > 0 ? tr("%1 s").arg(st.route_every_s) : tr("sample"), qs(s.name))
-                                    .arg(s.fingerprints);
+      const QString rsettings =
+          tr("route %1, sigma %2 \u00b5T, estimate %3, points every %4, database %5 (%6 fingerprints)")
+              .arg(route)
+              .arg(QLocale().toString(st.sigma_ut, 'f', 2))
+              .arg(qs(estimate_method_key(st.method)),
+                   st.route_every_s > 0 ? tr("%1 s").arg(st.route_every_s) : tr("sample"), qs(s.name))
+              .arg(s.fingerprints);
       std::vector<TableCol> cols;
       for (bool room : {false, true})
         for (ComponentSet set : kAllComponentSets) {
@@ -263,15 +268,16 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
                            "set with the lowest global mean error (named above the maps); left room unknown, right room known; %2.").arg(++fig).arg(rsettings)));
       const auto corr = [&](Component c) {
         const auto& v = r.profile.correlation[static_cast<size_t>(c)];
-        return v ? QString::number(*v, 'f', 2) : QStringLiteral("-");
+        return v ? QLocale().toString(*v, 'f', 2) : QStringLiteral("-");
       };
-      const QString rtext = tr("correlation route vs fingerprint: X' %1, Y' %2, Z' %3, F %4; mean of X', Y', Z' %5 "
-                               "(the paper: 0.93); %6 route points within one grid cell of a fingerprint, %7 farther")
-                                .arg(corr(Component::Xs), corr(Component::Ys), corr(Component::Zs), corr(Component::F),
-                                     r.profile.mean_xyz_correlation ? QString::number(*r.profile.mean_xyz_correlation, 'f', 2)
-                                                                    : QStringLiteral("-"))
-                                .arg(r.profile.points.size())
-                                .arg(r.profile.skipped_far);
+      const QString rtext =
+          tr("correlation route vs fingerprint: X' %1, Y' %2, Z' %3, F %4; mean of X', Y', Z' %5 "
+             "(the paper: 0.93); %6 route points within one grid cell of a fingerprint, %7 farther")
+              .arg(corr(Component::Xs), corr(Component::Ys), corr(Component::Zs), corr(Component::F),
+                   r.profile.mean_xyz_correlation ? QLocale().toString(*r.profile.mean_xyz_correlation, 'f', 2)
+                                                  : QStringLiteral("-"))
+              .arg(r.profile.points.size())
+              .arg(r.profile.skipped_far);
       for (Component c : {Component::Xs, Component::F}) {
         h += img(doc, QStringLiteral("profile-%1-%2").arg(fig).arg(static_cast<int>(c)),
                  profile_figure(r, c, tr("%1 along %2 and at the same fingerprints").arg(qs(component_name(c)), route)), 520);

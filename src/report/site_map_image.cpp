@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <QLocale>
 #include <QPainter>
 #include <QPainterPath>
 
@@ -101,7 +102,7 @@ QImage render_site_map(const SiteData& sd, const SiteMapOptions& o) {
     const double v = lo + (hi - lo) * i / 4.0;
     const double y = bar.bottom() - bar.height() * i / 4.0;
     p.drawLine(QPointF(bar.right(), y), QPointF(bar.right() + 4, y));
-    p.drawText(QRectF(bar.right() + 6, y - 8, 60, 16), Qt::AlignLeft | Qt::AlignVCenter, QString::number(v, 'f', 1));
+    p.drawText(QRectF(bar.right() + 6, y - 8, 60, 16), Qt::AlignLeft | Qt::AlignVCenter, QLocale().toString(v, 'f', 1));
   }
   p.drawText(QRectF(bar.left() - 6, bar.bottom() + 4, 80, 16), Qt::AlignLeft,
              QStringLiteral("%1 [\u00b5T]").arg(QString::fromUtf8(component_name(o.component).data(),
