@@ -7,6 +7,7 @@
 
 #include <QFontMetrics>
 #include <QLinearGradient>
+#include <QLocale>
 #include <QPainter>
 
 namespace lodestone::app {
@@ -63,7 +64,7 @@ QString ColorLegend::label(double v) const {
   const double step = niceStep(hi_ - lo_, 6);
   const int decimals = std::clamp(static_cast<int>(std::ceil(-std::log10(step) - 1e-9)), 0, 4);
   const double shown = std::abs(v) < step * 1e-6 ? 0.0 : v;  // no "-0.0"
-  return QString::number(shown, 'f', decimals);
+  return QLocale().toString(shown, 'f', decimals);
 }
 
 int ColorLegend::labelWidth() const {
@@ -92,8 +93,13 @@ void ColorLegend::paintEvent(QPaintEvent*) {
   const int bottom = height() - kMargin - fm.height() / 2;
   const QRect bar(kMargin, top, kBarWidth, std::max(10, bottom - top));
   if (!message_.isEmpty() || ramp_.isEmpty()) {
-    p.drawText(QRect(0, top, width(), bar.height()), Qt::AlignHCenter | Qt::AlignTop | Qt::TextWordWrap,
-               message_);
+    // The legend is a narrow column: a sentence such as "No fingerprints yet" is written along it,
+    // bottom to top, instead of being word-wrapped into clipped fragments.
+    p.save();
+    p.translate(0, top + bar.height());
+    p.rotate(-90.0);
+    p.drawText(QRect(0, 0, bar.height(), width()), Qt::AlignHCenter | Qt::AlignVCenter | Qt::TextWordWrap, message_);
+    p.restore();
     return;
   }
   QLinearGradient g(bar.bottomLeft(), bar.topLeft());

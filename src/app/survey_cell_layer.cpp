@@ -21,7 +21,9 @@ QPen cosmetic(const QColor& c, double w) {
 
 SurveyCellLayer::SurveyCellLayer(models::SurveyModel* model, QGraphicsItem* parent)
     : QGraphicsObject(parent), model_(model) {
-  setZValue(FloorPlanView::OverlayLayer);
+  // Above the walls, below the room names: a fully surveyed site still reads "Kitchen", not a
+  // kitchen-shaped block of cell outlines.
+  setZValue(static_cast<double>(FloorPlanView::WallLayer) + 0.5);
   setAcceptedMouseButtons(Qt::NoButton);  // clicks go to the view (FloorPlanView::clicked)
   connect(model_, &QAbstractItemModel::modelReset, this, &SurveyCellLayer::refresh);
   connect(model_, &QAbstractItemModel::dataChanged, this, [this] { update(); });
