@@ -22,6 +22,7 @@ if(LODESTONE_BUILD_GUI)
     add_subdirectory(sensors)
     add_subdirectory(app)
     add_subdirectory(packaging)
+    add_subdirectory(translations)
   endif()
   add_subdirectory(cli)
   add_subdirectory(docs)  # docs/cli pages against lodestone-cli --help, their examples run

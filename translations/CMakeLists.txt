@@ -35,3 +35,9 @@ qt_add_translations(lodestone_gui
   RESOURCE_PREFIX /i18n
   LUPDATE_OPTIONS ${LODESTONE_LUPDATE_OPTIONS}
   LRELEASE_OPTIONS -nounfinished -removeidentical)
+
+# The same source list for tests/translations, which re-runs lupdate on a copy of each .ts file.
+list(JOIN LODESTONE_TR_SOURCES "\n" sources_lines)
+file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/lupdate_sources.lst" "${sources_lines}\n")
+set(LODESTONE_LUPDATE_SOURCES_LST "${CMAKE_CURRENT_BINARY_DIR}/lupdate_sources.lst" PARENT_SCOPE)
+set(LODESTONE_LUPDATE_CHECK_OPTIONS ${LODESTONE_LUPDATE_OPTIONS} -I ${PROJECT_SOURCE_DIR}/src/core PARENT_SCOPE)

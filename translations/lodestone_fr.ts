@@ -5,2110 +5,2160 @@
     <name>HeatmapExport</name>
     <message>
         <source>%1 could not be written (check the folder exists and is writable).</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;écrire %1 (vérifiez que le dossier existe et est accessible en écriture).</translation>
+    </message>
+</context>
+<context>
+    <name>PlanAxesItem</name>
+    <message>
+        <source>Site origin (x = 0, y = 0) and axes</source>
+        <translation>Origine du site (x = 0, y = 0) et axes</translation>
+    </message>
+    <message>
+        <source>x</source>
+        <translation>x</translation>
+    </message>
+    <message>
+        <source>y</source>
+        <translation>y</translation>
     </message>
 </context>
 <context>
     <name>QObject</name>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>Lodestone projects (*.lodestone);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Projets Lodestone (*.lodestone);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>Auto (detect from the first lines)</source>
-        <translation type="unfinished"></translation>
+        <translation>Auto (détection sur les premières lignes)</translation>
     </message>
     <message>
         <source>Shimmer3 (BtStream)</source>
-        <translation type="unfinished"></translation>
+        <translation>Shimmer3 (BtStream)</translation>
     </message>
     <message>
         <source>MotionCal / Adafruit (Raw:, Uni:)</source>
-        <translation type="unfinished"></translation>
+        <translation>MotionCal / Adafruit (Raw:, Uni:)</translation>
     </message>
     <message>
         <source>VectorNav $VNYMR</source>
-        <translation type="unfinished"></translation>
+        <translation>VectorNav $VNYMR</translation>
     </message>
     <message>
         <source>Labelled X: Y: Z: lines</source>
-        <translation type="unfinished"></translation>
+        <translation>Lignes étiquetées X: Y: Z:</translation>
     </message>
     <message>
         <source>Numeric columns (uT)</source>
-        <translation type="unfinished"></translation>
+        <translation>Colonnes numériques (uT)</translation>
     </message>
     <message>
         <source>Static test (*.json);;All files (*)</source>
-        <translation type="unfinished"></translation>
-    </message>
-</context>
-<context>
-    <name>ReframeSiteCommand</name>
-    <message>
-        <source>The new plan frame could not be recorded completely.</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique (*.json);;Tous les fichiers (*)</translation>
     </message>
 </context>
 <context>
     <name>Survey</name>
     <message>
         <source>(%1, %2) m</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) m</translation>
     </message>
     <message>
         <source>Re-capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Réacquisition de %1</translation>
     </message>
     <message>
         <source>Capture %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition de %1</translation>
     </message>
     <message>
         <source>Delete %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Suppression de %1</translation>
     </message>
     <message>
         <source>Delete fingerprint</source>
-        <translation type="unfinished"></translation>
+        <translation>Suppression de l&apos;empreinte</translation>
     </message>
     <message>
         <source>Edit note</source>
-        <translation type="unfinished"></translation>
+        <translation>Modification de la note</translation>
     </message>
     <message>
         <source>Record walk %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement du parcours %1</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::CalibrationCoverageView</name>
     <message>
         <source>Coverage: %1 of %2 sphere regions filled</source>
-        <translation type="unfinished"></translation>
+        <translation>Couverture&#xa0;: %1 régions de la sphère remplies sur %2</translation>
     </message>
     <message>
         <source>Coverage: %1 of %2 circle sectors filled</source>
-        <translation type="unfinished"></translation>
+        <translation>Couverture&#xa0;: %1 secteurs du cercle remplis sur %2</translation>
     </message>
     <message>
         <source>longitude 0°</source>
-        <translation type="unfinished"></translation>
+        <translation>longitude 0°</translation>
     </message>
     <message>
         <source>360°</source>
-        <translation type="unfinished"></translation>
+        <translation>360°</translation>
     </message>
     <message>
         <source>top row: field along +z&apos;, bottom: −z&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>rangée du haut&#xa0;: champ selon +z&apos;, du bas&#xa0;: −z&apos;</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::CalibrationLightsView</name>
     <message>
         <source>(good &lt; %1 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>(bon &lt; %1 %)</translation>
     </message>
     <message>
         <source>Acceptable: all four metrics good</source>
-        <translation type="unfinished"></translation>
+        <translation>Acceptable&#xa0;: les quatre indicateurs sont bons</translation>
     </message>
     <message>
         <source>Not acceptable yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore acceptable</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::CalibrationPage</name>
     <message>
         <source>%1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2</translation>
     </message>
     <message>
         <source>Quality</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualité</translation>
     </message>
     <message>
         <source>Result</source>
-        <translation type="unfinished"></translation>
+        <translation>Résultat</translation>
     </message>
     <message>
         <source>Use the soft-iron matrix for compass headings only</source>
-        <translation type="unfinished"></translation>
+        <translation>Utiliser la matrice de fer doux pour les caps de boussole uniquement</translation>
     </message>
     <message>
         <source>Survey and localization data always get the hard-iron correction only: the building&apos;s soft-iron distortions are what localization measures.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les données de relevé et de localisation ne reçoivent toujours que la correction de fer dur&#xa0;: les distorsions de fer doux du bâtiment sont précisément ce que mesure la localisation.</translation>
     </message>
     <message>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer</translation>
     </message>
     <message>
         <source>Rotate</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotation</translation>
     </message>
     <message>
         <source>Review</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérification</translation>
     </message>
     <message>
         <source>Back to rotating</source>
-        <translation type="unfinished"></translation>
+        <translation>Retour à la rotation</translation>
     </message>
     <message>
         <source>Save</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer</translation>
     </message>
     <message>
         <source>Send calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer l&apos;étalonnage</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Sensor: %1 (%2)%3</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur&#xa0;: %1 (%2)%3</translation>
     </message>
     <message>
         <source>, calibrated</source>
-        <translation type="unfinished"></translation>
+        <translation>, étalonné</translation>
     </message>
     <message>
         <source>, not calibrated</source>
-        <translation type="unfinished"></translation>
+        <translation>, non étalonné</translation>
     </message>
     <message>
         <source>No sensor connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur connecté.</translation>
     </message>
     <message>
         <source>Store this calibration in the device (MotionCal firmware)</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer cet étalonnage dans l&apos;appareil (micrologiciel MotionCal)</translation>
     </message>
     <message>
         <source>Only MotionCal-firmware devices can store a calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuls les appareils à micrologiciel MotionCal peuvent enregistrer un étalonnage</translation>
     </message>
     <message>
         <source>No fit yet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore d&apos;ajustement&#xa0;: %1</translation>
     </message>
     <message>
         <source>The fit appears here after rotating.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;ajustement apparaît ici après la rotation.</translation>
     </message>
     <message>
         <source>unknown (rotation axis)</source>
-        <translation type="unfinished"></translation>
+        <translation>inconnu (axe de rotation)</translation>
     </message>
     <message>
         <source>&lt;b&gt;Model:&lt;/b&gt; %1 (%2 samples)&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Modèle&#xa0;:&lt;/b&gt; %1 (%2 échantillons)&lt;br&gt;&lt;i&gt;%3&lt;/i&gt;&lt;br&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Offset (µT):&lt;/b&gt; x&apos; %1, y&apos; %2, z&apos; %3&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Décalage (µT)&#xa0;:&lt;/b&gt; x&apos; %1, y&apos; %2, z&apos; %3&lt;br&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Field:&lt;/b&gt; %1 µT&lt;br&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Champ&#xa0;:&lt;/b&gt; %1 µT&lt;br&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Soft-iron matrix:&lt;/b&gt;&lt;br&gt;&lt;tt&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Matrice de fer doux&#xa0;:&lt;/b&gt;&lt;br&gt;&lt;tt&gt;</translation>
     </message>
     <message>
         <source>&lt;b&gt;Residuals:&lt;/b&gt; RMS %1 µT (fit error %2 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Résidus&#xa0;:&lt;/b&gt; RMS %1 µT (erreur d&apos;ajustement %2 %)</translation>
     </message>
     <message>
         <source>, max %1 µT</source>
-        <translation type="unfinished"></translation>
+        <translation>, max %1 µT</translation>
     </message>
     <message>
         <source>&lt;br&gt;&lt;b&gt;Not acceptable:&lt;/b&gt; %1</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;br&gt;&lt;b&gt;Non acceptable&#xa0;:&lt;/b&gt; %1</translation>
     </message>
     <message>
         <source>; </source>
-        <translation type="unfinished"></translation>
+        <translation>&#xa0;; </translation>
     </message>
     <message>
         <source>&lt;br&gt;&lt;b&gt;Saved&lt;/b&gt; to the project and this sensor&apos;s settings.</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;br&gt;&lt;b&gt;Enregistré&lt;/b&gt; dans le projet et les paramètres de ce capteur.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::CalibrationProjectionView</name>
     <message>
         <source>%1 – %2 plane</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan %1 – %2</translation>
     </message>
     <message>
         <source>%1 (µT)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (µT)</translation>
     </message>
     <message>
         <source>after calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>après étalonnage</translation>
     </message>
     <message>
         <source>before (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>avant (brut)</translation>
     </message>
     <message>
         <source>raw samples</source>
-        <translation type="unfinished"></translation>
+        <translation>échantillons bruts</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::ErrorCdfChart</name>
     <message>
         <source>Cumulative distribution of the localization error</source>
-        <translation type="unfinished"></translation>
+        <translation>Distribution cumulée de l&apos;erreur de localisation</translation>
     </message>
     <message>
         <source>Error [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur [m]</translation>
     </message>
     <message>
         <source>Test positions [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>Positions de test [%]</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::EvaluationPage</name>
     <message>
         <source>Localization accuracy (paper, Tables IX–X)</source>
-        <translation type="unfinished"></translation>
+        <translation>Précision de localisation (article, tableaux IX–X)</translation>
     </message>
     <message>
         <source>Field variation over the site (Tables VII–VIII)</source>
-        <translation type="unfinished"></translation>
+        <translation>Variation du champ sur le site (tableaux VII–VIII)</translation>
     </message>
     <message>
         <source>Leave one out</source>
-        <translation type="unfinished"></translation>
+        <translation>Exclure le point testé</translation>
     </message>
     <message>
         <source>Include self (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclure le point testé (article)</translation>
     </message>
     <message>
         <source>Leave one out: each test fingerprint is removed from the database it is located against.
 Include self: it stays in, as in the paper&apos;s feasibility tests.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exclure le point testé&#xa0;: chaque empreinte de test est retirée de la base de données par rapport à laquelle elle est localisée.
+Inclure le point testé&#xa0;: elle y reste, comme dans les tests de faisabilité de l&apos;article.</translation>
     </message>
     <message>
         <source>Room known</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce connue</translation>
     </message>
     <message>
         <source>Compare only with fingerprints in the test position&apos;s room (Table X)</source>
-        <translation type="unfinished"></translation>
+        <translation>Comparer uniquement aux empreintes de la pièce de la position de test (tableau X)</translation>
     </message>
     <message>
         <source>Standard deviation of the measurement model&apos;s Gaussian kernel (paper, Sec. III-A: 2 µT)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type du noyau gaussien du modèle de mesure (article, sect. III-A&#xa0;: 2 µT)</translation>
     </message>
     <message>
         <source>Protocol:</source>
-        <translation type="unfinished"></translation>
+        <translation>Protocole&#xa0;:</translation>
     </message>
     <message>
         <source>σ:</source>
-        <translation type="unfinished"></translation>
+        <translation>σ&#xa0;:</translation>
     </message>
     <message>
         <source>%1 test positions; estimate: weighted mean of all fingerprint positions (paper, equation 8).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 positions de test&#xa0;; estimation&#xa0;: moyenne pondérée de toutes les positions d&apos;empreintes (article, équation 8).</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanPage</name>
     <message>
         <source>Move the mouse over the plan to read the field; drag to pan, wheel to zoom.</source>
-        <translation type="unfinished"></translation>
+        <translation>Survolez le plan avec la souris pour lire le champ&#xa0;; faites glisser pour déplacer, molette pour zoomer.</translation>
     </message>
     <message>
         <source>Cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules</translation>
     </message>
     <message>
         <source>Interpolated (IDW)</source>
-        <translation type="unfinished"></translation>
+        <translation>Interpolé (IDW)</translation>
     </message>
     <message>
         <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
 Interpolated: inverse-distance weighting, never extrapolated past 2 m.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules&#xa0;: chaque empreinte remplit sa cellule de la grille (article, figure 7).
+Interpolé&#xa0;: pondération par l&apos;inverse de la distance, jamais extrapolée au-delà de 2 m.</translation>
     </message>
     <message>
         <source>Auto range</source>
-        <translation type="unfinished"></translation>
+        <translation>Plage auto</translation>
     </message>
     <message>
         <source>Off: a fixed colour scale, to compare sites or surveys</source>
-        <translation type="unfinished"></translation>
+        <translation>Désactivé&#xa0;: une échelle de couleurs fixe, pour comparer des sites ou des relevés</translation>
     </message>
     <message>
         <source>Reverse colours</source>
-        <translation type="unfinished"></translation>
+        <translation>Inverser les couleurs</translation>
     </message>
     <message>
         <source>Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuster</translation>
     </message>
     <message>
         <source>Show the whole site (or double-click the plan)</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher tout le site (ou double-cliquer sur le plan)</translation>
     </message>
     <message>
         <source>Component:</source>
-        <translation type="unfinished"></translation>
+        <translation>Composante&#xa0;:</translation>
     </message>
     <message>
         <source>Map:</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte&#xa0;:</translation>
     </message>
     <message>
         <source>%1 of %2 cells changed by more than %3 %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 cellules sur %2 ont changé de plus de %3 %4</translation>
     </message>
     <message>
         <source>Points</source>
-        <translation type="unfinished"></translation>
+        <translation>Points</translation>
     </message>
     <message>
         <source>Mark where each fingerprint was measured</source>
-        <translation type="unfinished"></translation>
+        <translation>Marquer l&apos;endroit où chaque empreinte a été mesurée</translation>
     </message>
     <message>
         <source>Opacity of the field map over the plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Opacité de la carte du champ sur le plan</translation>
     </message>
     <message>
         <source>Show this survey minus another survey of the same site, per grid cell (paper, Figures 9–10)</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher ce relevé moins un autre relevé du même site, par cellule de la grille (article, figures 9–10)</translation>
     </message>
     <message>
         <source>Cells whose change exceeds this are outlined in red</source>
-        <translation type="unfinished"></translation>
+        <translation>Les cellules dont la variation dépasse cette valeur sont entourées en rouge</translation>
     </message>
     <message>
         <source>Export PNG…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter en PNG…</translation>
     </message>
     <message>
         <source>Save the plan, the map, the legend and the scale bar as one image</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le plan, la carte, la légende et la barre d&apos;échelle dans une seule image</translation>
     </message>
     <message>
         <source>Export heatmap</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter la carte de chaleur</translation>
     </message>
     <message>
         <source>PNG images (*.png)</source>
-        <translation type="unfinished"></translation>
+        <translation>Images PNG (*.png)</translation>
     </message>
     <message>
         <source>Cannot export the heatmap</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;exporter la carte de chaleur</translation>
     </message>
     <message>
         <source>Map opacity:</source>
-        <translation type="unfinished"></translation>
+        <translation>Opacité de la carte&#xa0;:</translation>
     </message>
     <message>
         <source>Compare with:</source>
-        <translation type="unfinished"></translation>
+        <translation>Comparer avec&#xa0;:</translation>
     </message>
     <message>
         <source>— (field map)</source>
-        <translation type="unfinished"></translation>
+        <translation>— (carte du champ)</translation>
     </message>
     <message>
         <source>Remove this obstacle</source>
-        <translation type="unfinished"></translation>
+        <translation>Supprimer cet obstacle</translation>
     </message>
     <message>
         <source>Remove room %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Supprimer la pièce %1</translation>
     </message>
     <message>
         <source>%1 minus %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 moins %2</translation>
     </message>
     <message>
         <source>difference per cell</source>
-        <translation type="unfinished"></translation>
+        <translation>différence par cellule</translation>
     </message>
     <message>
         <source>cell map</source>
-        <translation type="unfinished"></translation>
+        <translation>carte par cellules</translation>
     </message>
     <message>
         <source>interpolated (IDW)</source>
-        <translation type="unfinished"></translation>
+        <translation>interpolée (IDW)</translation>
     </message>
     <message>
         <source>%1 — %2, %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — %2, %3</translation>
     </message>
     <message>
         <source>x %1 m, y %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1 m, y %2 m</translation>
     </message>
     <message>
         <source> — %1 = %2 %3</source>
-        <translation type="unfinished"></translation>
+        <translation> — %1 = %2 %3</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanTools</name>
     <message>
         <source>Import plan…</source>
-        <translation type="unfinished"></translation>
+        <translation>Importer un plan…</translation>
     </message>
     <message>
         <source>A PNG or JPEG image, or the first page of a PDF</source>
-        <translation type="unfinished"></translation>
+        <translation>Une image PNG ou JPEG, ou la première page d&apos;un PDF</translation>
     </message>
     <message>
         <source>A PNG or JPEG image (this build cannot read PDF: export the page as PNG)</source>
-        <translation type="unfinished"></translation>
+        <translation>Une image PNG ou JPEG (cette version ne peut pas lire les PDF&#xa0;: exportez la page en PNG)</translation>
     </message>
     <message>
         <source>Pan</source>
-        <translation type="unfinished"></translation>
+        <translation>Déplacer</translation>
     </message>
     <message>
         <source>Drag to pan, wheel to zoom, double-click to fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Faites glisser pour déplacer, molette pour zoomer, double-clic pour ajuster</translation>
     </message>
     <message>
         <source>Scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle</translation>
     </message>
     <message>
         <source>Click both ends of a long known distance, then type it</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur les deux extrémités d&apos;une longue distance connue, puis saisissez-la</translation>
     </message>
     <message>
         <source>Origin</source>
-        <translation type="unfinished"></translation>
+        <translation>Origine</translation>
     </message>
     <message>
         <source>Click the point that becomes x = 0, y = 0 (x right, y up)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur le point qui devient x = 0, y = 0 (x vers la droite, y vers le haut)</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce</translation>
     </message>
     <message>
         <source>Click the corners of a room; Finish (or click the first corner) closes it</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur les coins d&apos;une pièce&#xa0;; Terminer (ou un clic sur le premier coin) la ferme</translation>
     </message>
     <message>
         <source>Obstacle</source>
-        <translation type="unfinished"></translation>
+        <translation>Obstacle</translation>
     </message>
     <message>
         <source>Click two opposite corners of a cabinet or wardrobe: its cells are not surveyed</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur deux coins opposés d&apos;un meuble ou d&apos;une armoire&#xa0;: ses cellules ne sont pas relevées</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Undo %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler %1</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétablir</translation>
     </message>
     <message>
         <source>Redo %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétablir %1</translation>
     </message>
     <message>
         <source>Grid:</source>
-        <translation type="unfinished"></translation>
+        <translation>Grille&#xa0;:</translation>
     </message>
     <message>
         <source>1 m (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>1 m (article)</translation>
     </message>
     <message>
         <source>0.5 m (bedroom)</source>
-        <translation type="unfinished"></translation>
+        <translation>0,5 m (chambre)</translation>
     </message>
     <message>
         <source>0.25 m</source>
-        <translation type="unfinished"></translation>
+        <translation>0,25 m</translation>
     </message>
     <message>
         <source>2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>2 m</translation>
     </message>
     <message>
         <source>Survey grid cell size</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille des cellules de la grille de relevé</translation>
     </message>
     <message>
         <source>Grid offset: where a cell corner lies, in site metres</source>
-        <translation type="unfinished"></translation>
+        <translation>Décalage de la grille&#xa0;: position d&apos;un coin de cellule, en mètres du site</translation>
     </message>
     <message>
         <source>x </source>
-        <translation type="unfinished"></translation>
+        <translation>x </translation>
     </message>
     <message>
         <source>y </source>
-        <translation type="unfinished"></translation>
+        <translation>y </translation>
     </message>
     <message>
         <source>offset</source>
-        <translation type="unfinished"></translation>
+        <translation>décalage</translation>
     </message>
     <message>
         <source>Plan:</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan&#xa0;:</translation>
     </message>
     <message>
         <source>Opacity of the floor plan image</source>
-        <translation type="unfinished"></translation>
+        <translation>Opacité de l&apos;image du plan</translation>
     </message>
     <message>
         <source>Distance:</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance&#xa0;:</translation>
     </message>
     <message>
         <source>Apply scale</source>
-        <translation type="unfinished"></translation>
+        <translation>Appliquer l&apos;échelle</translation>
     </message>
     <message>
         <source>Name:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nom&#xa0;:</translation>
     </message>
     <message>
         <source>Finish room</source>
-        <translation type="unfinished"></translation>
+        <translation>Terminer la pièce</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Drag to pan, wheel to zoom, double-click to fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faites glisser pour déplacer, molette pour zoomer, double-clic pour ajuster.</translation>
     </message>
     <message>
         <source>Scale: click point %1 of 2 at the ends of a long wall or corridor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle&#xa0;: cliquez sur le point %1 sur 2 aux extrémités d&apos;un long mur ou couloir.</translation>
     </message>
     <message>
         <source>Scale: type the measured distance and apply.</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle&#xa0;: saisissez la distance mesurée et appliquez.</translation>
     </message>
     <message>
         <source>Origin: click the point that becomes x = 0, y = 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Origine&#xa0;: cliquez sur le point qui devient x = 0, y = 0.</translation>
     </message>
     <message numerus="yes">
         <source>Room: %n corner(s) placed; click the first corner or Finish to close.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Pièce&#xa0;: %n coin placé&#xa0;; cliquez sur le premier coin ou sur Terminer pour fermer.</numerusform>
+            <numerusform>Pièce&#xa0;: %n coins placés&#xa0;; cliquez sur le premier coin ou sur Terminer pour fermer.</numerusform>
         </translation>
     </message>
     <message>
         <source>Obstacle: click one corner.</source>
-        <translation type="unfinished"></translation>
+        <translation>Obstacle&#xa0;: cliquez sur un coin.</translation>
     </message>
     <message>
         <source>Obstacle: click the opposite corner.</source>
-        <translation type="unfinished"></translation>
+        <translation>Obstacle&#xa0;: cliquez sur le coin opposé.</translation>
     </message>
     <message>
         <source>Click the two ends of the reference first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez d&apos;abord sur les deux extrémités de la référence.</translation>
     </message>
     <message>
         <source>The two points are less than a pixel apart.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les deux points sont à moins d&apos;un pixel l&apos;un de l&apos;autre.</translation>
     </message>
     <message>
         <source>%1 px → %2 m/px</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 px → %2 m/px</translation>
     </message>
     <message>
         <source>under 5 m</source>
-        <translation type="unfinished"></translation>
+        <translation>moins de 5 m</translation>
     </message>
     <message>
         <source>%1 % of the plan width</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 % de la largeur du plan</translation>
     </message>
     <message>
         <source> — short reference (%1): one pixel of click error is %2 % of the scale; use a long wall.</source>
-        <translation type="unfinished"></translation>
+        <translation> — référence courte (%1)&#xa0;: un pixel d&apos;erreur de clic représente %2 % de l&apos;échelle&#xa0;; utilisez un long mur.</translation>
     </message>
     <message>
         <source>, </source>
-        <translation type="unfinished"></translation>
+        <translation>, </translation>
     </message>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>Plan scale: %1 m/px (%2 px/m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle du plan&#xa0;: %1 m/px (%2 px/m)</translation>
     </message>
     <message>
         <source>&lt;b&gt;Scale not set&lt;/b&gt;: use Scale before drawing</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Échelle non définie&lt;/b&gt;&#xa0;: utilisez Échelle avant de dessiner</translation>
     </message>
     <message>
         <source>No plan image</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune image de plan</translation>
     </message>
     <message>
         <source>Import floor plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Importer un plan d&apos;étage</translation>
+    </message>
+    <message>
+        <source>Floor %1</source>
+        <translation>Étage %1</translation>
+    </message>
+    <message>
+        <source>Add floor</source>
+        <translation>Ajouter un étage</translation>
+    </message>
+    <message>
+        <source>Name of the new floor:</source>
+        <translation>Nom du nouvel étage&#xa0;:</translation>
+    </message>
+    <message>
+        <source>Cannot add the floor</source>
+        <translation>Impossible d&apos;ajouter l&apos;étage</translation>
+    </message>
+    <message>
+        <source>Floor “%1” was added and is now the current site. Import its floor plan image now?</source>
+        <translation>L&apos;étage «&#xa0;%1&#xa0;» a été ajouté et est maintenant le site courant. Importer maintenant l&apos;image de son plan&#xa0;?</translation>
+    </message>
+    <message>
+        <source>Add floor…</source>
+        <translation>Ajouter un étage…</translation>
+    </message>
+    <message>
+        <source>Add another floor (site) to the project, with its own plan and survey</source>
+        <translation>Ajouter un autre étage (site) au projet, avec son propre plan et son propre relevé</translation>
+    </message>
+    <message>
+        <source>Axis</source>
+        <translation>Axe</translation>
+    </message>
+    <message>
+        <source>After the origin: click a point along the site&apos;s +x axis (a long wall); the axes turn, nothing moves on the plan</source>
+        <translation>Après l&apos;origine&#xa0;: cliquez sur un point le long de l&apos;axe +x du site (un long mur)&#xa0;; les axes tournent, rien ne bouge sur le plan</translation>
+    </message>
+    <message>
+        <source>Axis: click a point in the direction the site&apos;s +x axis runs from the origin.</source>
+        <translation>Axe&#xa0;: cliquez sur un point dans la direction de l&apos;axe +x du site à partir de l&apos;origine.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>
     <message>
         <source>%1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 m</translation>
     </message>
     <message>
         <source>%1 cm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 cm</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::Language</name>
     <message>
         <source>System default</source>
-        <translation type="unfinished"></translation>
+        <translation>Langue du système</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::LocalizePage</name>
     <message>
         <source>log₁₀ posterior</source>
-        <translation type="unfinished"></translation>
+        <translation>log₁₀ a posteriori</translation>
     </message>
     <message>
         <source>Posterior probability of each cell, log scale; cells below 10⁻¹⁰ are not drawn.</source>
-        <translation type="unfinished"></translation>
+        <translation>Probabilité a posteriori de chaque cellule, en échelle logarithmique&#xa0;; les cellules en dessous de 10⁻¹⁰ ne sont pas dessinées.</translation>
     </message>
     <message>
         <source>Active sensor: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur actif&#xa0;: %1</translation>
     </message>
     <message>
         <source>Active sensor (connect one on the Sensor page)</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur actif (connectez-en un sur la page Capteur)</translation>
     </message>
     <message>
         <source>Simulator walking “%1” at 1 m/s</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulateur parcourant «&#xa0;%1&#xa0;» à 1 m/s</translation>
     </message>
     <message>
         <source>Simulator standing at a clicked point</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulateur immobile en un point cliqué</translation>
     </message>
     <message>
         <source>Replay of “%1”</source>
-        <translation type="unfinished"></translation>
+        <translation>Relecture de «&#xa0;%1&#xa0;»</translation>
     </message>
     <message>
         <source>Click the plan to place the simulated device.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur le plan pour placer l&apos;appareil simulé.</translation>
     </message>
     <message>
         <source>Drag to pan, wheel to zoom, double-click to fit.</source>
-        <translation type="unfinished"></translation>
+        <translation>Faites glisser pour déplacer, molette pour zoomer, double-clic pour ajuster.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Comparing %1.&lt;/b&gt; %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Comparaison de %1.&lt;/b&gt; %2</translation>
     </message>
     <message>
         <source>Any room</source>
-        <translation type="unfinished"></translation>
+        <translation>Toute pièce</translation>
     </message>
     <message>
         <source>No sensor is connected: connect one on the Sensor page first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur n&apos;est connecté&#xa0;: connectez-en d&apos;abord un sur la page Capteur.</translation>
     </message>
     <message>
         <source>the simulator holds the device level at a fixed heading, facing +y as in the survey</source>
-        <translation type="unfinished"></translation>
+        <translation>le simulateur maintient l&apos;appareil à plat avec un cap fixe, orienté vers +y comme lors du relevé</translation>
     </message>
     <message>
         <source>you declared the device held level facing +y, as in the survey</source>
-        <translation type="unfinished"></translation>
+        <translation>vous avez déclaré tenir l&apos;appareil à plat, orienté vers +y, comme lors du relevé</translation>
     </message>
     <message>
         <source>Restart</source>
-        <translation type="unfinished"></translation>
+        <translation>Redémarrer</translation>
     </message>
     <message>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer</translation>
     </message>
     <message>
         <source>Stopped</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêté</translation>
     </message>
     <message>
         <source>Streaming from %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Flux actif depuis %1</translation>
     </message>
     <message>
         <source>Connecting to %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion à %1…</translation>
     </message>
     <message>
         <source>%1 failed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: échec</translation>
     </message>
     <message>
         <source>Replay finished (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Relecture terminée (%1)</translation>
     </message>
     <message>
         <source>Stopped (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêté (%1)</translation>
     </message>
     <message>
         <source>The simulator reads the demo house&apos;s synthetic field; a replay plays a recorded walk of this site back with its ground truth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le simulateur lit le champ synthétique de la maison de démonstration&#xa0;; une relecture rejoue un parcours enregistré de ce site avec sa vérité terrain.</translation>
     </message>
     <message>
         <source>1×</source>
-        <translation type="unfinished"></translation>
+        <translation>1×</translation>
     </message>
     <message>
         <source>4×</source>
-        <translation type="unfinished"></translation>
+        <translation>4×</translation>
     </message>
     <message>
         <source>%1 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Hz</translation>
     </message>
     <message>
         <source>Sample rate of the simulated magnetometer</source>
-        <translation type="unfinished"></translation>
+        <translation>Fréquence d&apos;échantillonnage du magnétomètre simulé</translation>
     </message>
     <message>
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter</translation>
     </message>
     <message>
         <source>Fit</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajuster</translation>
     </message>
     <message>
         <source>Show the whole site (or double-click the plan)</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher tout le site (ou double-cliquer sur le plan)</translation>
     </message>
     <message>
         <source>Source:</source>
-        <translation type="unfinished"></translation>
+        <translation>Source&#xa0;:</translation>
     </message>
     <message>
         <source>Speed:</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse&#xa0;:</translation>
     </message>
     <message>
         <source>Rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fréquence&#xa0;:</translation>
     </message>
     <message>
         <source>Automatic</source>
-        <translation type="unfinished"></translation>
+        <translation>Automatique</translation>
     </message>
     <message>
         <source>F</source>
-        <translation type="unfinished"></translation>
+        <translation>F</translation>
     </message>
     <message>
         <source>H, Z</source>
-        <translation type="unfinished"></translation>
+        <translation>H, Z</translation>
     </message>
     <message>
         <source>X&apos;, Y&apos;, Z&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>X&apos;, Y&apos;, Z&apos;</translation>
     </message>
     <message>
         <source>Standard deviation of the measurement model (paper, Sec. III-A: 2 µT)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type du modèle de mesure (article, sect. III-A&#xa0;: 2 µT)</translation>
     </message>
     <message>
         <source>Restrict the estimate to one room when it is known (paper, Table X)</source>
-        <translation type="unfinished"></translation>
+        <translation>Restreindre l&apos;estimation à une pièce lorsqu&apos;elle est connue (article, tableau X)</translation>
     </message>
     <message>
         <source>Orientation fixed as surveyed</source>
-        <translation type="unfinished"></translation>
+        <translation>Orientation fixe, comme lors du relevé</translation>
     </message>
     <message>
         <source>The device is held level facing +y, as during the survey, so X&apos;, Y&apos;, Z&apos; can be compared directly.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil est tenu à plat, orienté vers +y, comme pendant le relevé, de sorte que X&apos;, Y&apos;, Z&apos; peuvent être comparés directement.</translation>
     </message>
     <message>
         <source>Weighted mean</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne pondérée</translation>
     </message>
     <message>
         <source>Best cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Meilleure cellule</translation>
     </message>
     <message>
         <source>Mean of %1 best</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne des %1 meilleures</translation>
     </message>
     <message>
         <source>Weighted mean of all cells (paper, equation (8)); the most probable cell; or the weighted mean of the best cells. An ambiguous posterior pulls the weighted mean towards the middle of the site.</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne pondérée de toutes les cellules (article, équation (8))&#xa0;; la cellule la plus probable&#xa0;; ou la moyenne pondérée des meilleures cellules. Une probabilité a posteriori ambiguë attire la moyenne pondérée vers le milieu du site.</translation>
     </message>
     <message>
         <source>Components:</source>
-        <translation type="unfinished"></translation>
+        <translation>Composantes&#xa0;:</translation>
     </message>
     <message>
         <source>Estimate:</source>
-        <translation type="unfinished"></translation>
+        <translation>Estimation&#xa0;:</translation>
     </message>
     <message>
         <source>σ:</source>
-        <translation type="unfinished"></translation>
+        <translation>σ&#xa0;:</translation>
     </message>
     <message>
         <source>Room:</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce&#xa0;:</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::LocalizeReadout</name>
     <message>
         <source>Position:</source>
-        <translation type="unfinished"></translation>
+        <translation>Position&#xa0;:</translation>
     </message>
     <message>
         <source>Best cell:</source>
-        <translation type="unfinished"></translation>
+        <translation>Meilleure cellule&#xa0;:</translation>
     </message>
     <message>
         <source>95 % ellipse:</source>
-        <translation type="unfinished"></translation>
+        <translation>Ellipse à 95 %&#xa0;:</translation>
     </message>
     <message>
         <source>Database:</source>
-        <translation type="unfinished"></translation>
+        <translation>Base de données&#xa0;:</translation>
     </message>
     <message>
         <source>The fingerprints of the current site; choose the site in the tool bar.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les empreintes du site actuel&#xa0;; choisissez le site dans la barre d&apos;outils.</translation>
     </message>
     <message>
         <source>Reading</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesure</translation>
     </message>
     <message>
         <source>Database</source>
-        <translation type="unfinished"></translation>
+        <translation>Base de données</translation>
     </message>
     <message>
         <source>Δ</source>
-        <translation type="unfinished"></translation>
+        <translation>Δ</translation>
     </message>
     <message>
         <source>The last reading and the best-matching cell of the database, in µT; the bold rows are the components being compared.</source>
-        <translation type="unfinished"></translation>
+        <translation>La dernière mesure et la cellule de la base de données qui lui correspond le mieux, en µT&#xa0;; les lignes en gras sont les composantes comparées.</translation>
     </message>
     <message>
         <source>Now:</source>
-        <translation type="unfinished"></translation>
+        <translation>Actuelle&#xa0;:</translation>
     </message>
     <message>
         <source>Mean:</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne&#xa0;:</translation>
     </message>
     <message>
         <source>Samples:</source>
-        <translation type="unfinished"></translation>
+        <translation>Échantillons&#xa0;:</translation>
     </message>
     <message>
         <source>Rate:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fréquence&#xa0;:</translation>
     </message>
     <message>
         <source>Cost:</source>
-        <translation type="unfinished"></translation>
+        <translation>Coût&#xa0;:</translation>
     </message>
     <message>
         <source>Estimate</source>
-        <translation type="unfinished"></translation>
+        <translation>Estimation</translation>
     </message>
     <message>
         <source>Reading vs database [µT]</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesure et base de données [µT]</translation>
     </message>
     <message>
         <source>Error to the true position</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur par rapport à la position réelle</translation>
     </message>
     <message>
         <source>Processing</source>
-        <translation type="unfinished"></translation>
+        <translation>Traitement</translation>
     </message>
     <message>
         <source>estimate</source>
-        <translation type="unfinished"></translation>
+        <translation>estimation</translation>
     </message>
     <message>
         <source>recent estimates</source>
-        <translation type="unfinished"></translation>
+        <translation>estimations récentes</translation>
     </message>
     <message>
         <source>95 % uncertainty</source>
-        <translation type="unfinished"></translation>
+        <translation>incertitude à 95 %</translation>
     </message>
     <message>
         <source>best cells</source>
-        <translation type="unfinished"></translation>
+        <translation>meilleures cellules</translation>
     </message>
     <message>
         <source>true position</source>
-        <translation type="unfinished"></translation>
+        <translation>position réelle</translation>
     </message>
     <message>
         <source>true track</source>
-        <translation type="unfinished"></translation>
+        <translation>trajectoire réelle</translation>
     </message>
     <message numerus="yes">
         <source>%1, %n cell(s); comparing %2, σ %3 µT</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1, %n cellule&#xa0;; comparaison de %2, σ %3 µT</numerusform>
+            <numerusform>%1, %n cellules&#xa0;; comparaison de %2, σ %3 µT</numerusform>
         </translation>
     </message>
     <message>
         <source>%1 (%2 not localized)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2 non localisés)</translation>
     </message>
     <message>
         <source>%1 Hz</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Hz</translation>
     </message>
     <message>
         <source>%1 µs per sample</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 µs par échantillon</translation>
     </message>
     <message>
         <source>Waiting for samples…</source>
-        <translation type="unfinished"></translation>
+        <translation>En attente d&apos;échantillons…</translation>
     </message>
     <message>
         <source>x %1, y %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>x %1, y %2 m</translation>
     </message>
     <message>
         <source>(%1, %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2)</translation>
     </message>
     <message>
         <source>(%1, %2) in %3</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) dans %3</translation>
     </message>
     <message>
         <source>semi-axes %1 × %2 m, %3°</source>
-        <translation type="unfinished"></translation>
+        <translation>demi-axes %1 × %2 m, %3°</translation>
     </message>
     <message numerus="yes">
         <source>%1 over %n sample(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 sur %n échantillon</numerusform>
+            <numerusform>%1 sur %n échantillons</numerusform>
         </translation>
     </message>
     <message>
         <source>unknown: the source gives no true position</source>
-        <translation type="unfinished"></translation>
+        <translation>inconnue&#xa0;: la source ne fournit pas de position réelle</translation>
     </message>
     <message>
         <source>⚠ Off the map: even the best match is %1 σ away. Outside the surveyed area, an uncalibrated sensor, or a changed room?</source>
-        <translation type="unfinished"></translation>
+        <translation>⚠ Hors carte&#xa0;: même la meilleure correspondance est à %1 σ. Hors de la zone relevée, capteur non étalonné ou pièce modifiée&#xa0;?</translation>
     </message>
     <message>
         <source>✓ The reading fits the map: best match within %1 σ.</source>
-        <translation type="unfinished"></translation>
+        <translation>✓ La mesure concorde avec la carte&#xa0;: meilleure correspondance à moins de %1 σ.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::MainWindow</name>
     <message>
         <source>Site</source>
-        <translation type="unfinished"></translation>
+        <translation>Site</translation>
     </message>
     <message>
         <source>Site: </source>
-        <translation type="unfinished"></translation>
+        <translation>Site&#xa0;: </translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur</translation>
     </message>
     <message>
         <source>Calibration</source>
-        <translation type="unfinished"></translation>
+        <translation>Étalonnage</translation>
     </message>
     <message>
         <source>Floor plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan d&apos;étage</translation>
     </message>
     <message>
         <source>Survey</source>
-        <translation type="unfinished"></translation>
+        <translation>Relevé</translation>
     </message>
     <message>
         <source>Evaluation</source>
-        <translation type="unfinished"></translation>
+        <translation>Évaluation</translation>
     </message>
     <message>
         <source>Routes</source>
-        <translation type="unfinished"></translation>
+        <translation>Itinéraires</translation>
     </message>
     <message>
         <source>Report</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapport</translation>
     </message>
     <message>
         <source>Statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>Statistiques</translation>
     </message>
     <message>
         <source>Localize</source>
-        <translation type="unfinished"></translation>
+        <translation>Localisation</translation>
     </message>
     <message>
         <source>SLAM</source>
-        <translation type="unfinished"></translation>
+        <translation>SLAM</translation>
     </message>
     <message>
         <source>&amp;File</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Fichier</translation>
     </message>
     <message>
         <source>&amp;Open…</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Ouvrir…</translation>
     </message>
     <message>
         <source>Save &amp;As…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer &amp;sous…</translation>
     </message>
     <message>
         <source>This build of Lodestone cannot read or write project files.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette version de Lodestone ne peut ni lire ni écrire de fichiers de projet.</translation>
     </message>
     <message>
         <source>&amp;Quit</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Quitter</translation>
     </message>
     <message>
         <source>&amp;Settings</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Paramètres</translation>
     </message>
     <message>
         <source>&amp;Language</source>
-        <translation type="unfinished"></translation>
+        <translation>&amp;Langue</translation>
     </message>
     <message>
         <source>Language</source>
-        <translation type="unfinished"></translation>
+        <translation>Langue</translation>
     </message>
     <message>
         <source>Lodestone will use %1 the next time it starts.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lodestone utilisera %1 au prochain démarrage.</translation>
     </message>
     <message>
         <source>Cannot open project</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir le projet</translation>
     </message>
     <message>
         <source>Open project</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir un projet</translation>
     </message>
     <message>
         <source>Save project as</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le projet sous</translation>
     </message>
     <message>
         <source>Cannot save project</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;enregistrer le projet</translation>
     </message>
     <message>
         <source>%1 — Lodestone</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — Lodestone</translation>
     </message>
     <message>
         <source>No site</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun site</translation>
     </message>
     <message>
         <source>Site %1 — 1 fingerprint</source>
-        <translation type="unfinished"></translation>
+        <translation>Site %1 — 1 empreinte</translation>
     </message>
     <message>
         <source>Site %1 — %2 fingerprints</source>
-        <translation type="unfinished"></translation>
+        <translation>Site %1 — %2 empreintes</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::ReportPage</name>
     <message>
         <source>Leave one out</source>
-        <translation type="unfinished"></translation>
+        <translation>Exclure le point testé</translation>
     </message>
     <message>
         <source>Include self (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>Inclure le point testé (article)</translation>
     </message>
     <message>
         <source>Tables IX and X: whether each test fingerprint is left out of the database it is located against</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableaux IX et X&#xa0;: si chaque empreinte de test est exclue ou non de la base de données par rapport à laquelle elle est localisée</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>every sample</source>
-        <translation type="unfinished"></translation>
+        <translation>chaque échantillon</translation>
     </message>
     <message>
         <source>Table XI: one route point per interval</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau XI&#xa0;: un point d&apos;itinéraire par intervalle</translation>
     </message>
     <message>
         <source>Update report</source>
-        <translation type="unfinished"></translation>
+        <translation>Mettre à jour le rapport</translation>
     </message>
     <message>
         <source>Export PDF…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter en PDF…</translation>
     </message>
     <message>
         <source>Export CSV…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter en CSV…</translation>
     </message>
     <message>
         <source>Protocol:</source>
-        <translation type="unfinished"></translation>
+        <translation>Protocole&#xa0;:</translation>
     </message>
     <message>
         <source>σ:</source>
-        <translation type="unfinished"></translation>
+        <translation>σ&#xa0;:</translation>
     </message>
     <message>
         <source>Route points:</source>
-        <translation type="unfinished"></translation>
+        <translation>Points d&apos;itinéraire&#xa0;:</translation>
     </message>
     <message>
         <source>Error CDF of:</source>
-        <translation type="unfinished"></translation>
+        <translation>CDF de l&apos;erreur pour&#xa0;:</translation>
     </message>
     <message>
         <source>Evaluating %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Évaluation de %1…</translation>
     </message>
     <message>
         <source>The project or a setting changed: press Update report.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le projet ou un paramètre a changé&#xa0;: cliquez sur Mettre à jour le rapport.</translation>
     </message>
     <message numerus="yes">
         <source>Report of %n site(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Rapport de %n site</numerusform>
+            <numerusform>Rapport de %n sites</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source> and %n route(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform> et %n itinéraire.</numerusform>
+            <numerusform> et %n itinéraires.</numerusform>
         </translation>
     </message>
     <message>
         <source>Wrote %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 enregistré.</translation>
     </message>
     <message>
         <source>Wrote %1 and %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 et %2 enregistrés.</translation>
     </message>
     <message>
         <source>Export report as PDF</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter le rapport en PDF</translation>
     </message>
     <message>
         <source>PDF files (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichiers PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Cannot export the report</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;exporter le rapport</translation>
     </message>
     <message>
         <source>Export report tables as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter les tableaux du rapport en CSV</translation>
     </message>
     <message>
         <source>CSV files (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichiers CSV (*.csv)</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::RoutesPage</name>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>itinéraire</translation>
     </message>
     <message>
         <source>fingerprint at the same position</source>
-        <translation type="unfinished"></translation>
+        <translation>empreinte à la même position</translation>
     </message>
     <message>
         <source>Distance along the route [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance le long de l&apos;itinéraire [m]</translation>
     </message>
     <message>
         <source>Standard deviation of the measurement model&apos;s Gaussian kernel (paper, Sec. III-A: 2 µT)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type du noyau gaussien du modèle de mesure (article, sect. III-A&#xa0;: 2 µT)</translation>
     </message>
     <message>
         <source>Route:</source>
-        <translation type="unfinished"></translation>
+        <translation>Itinéraire&#xa0;:</translation>
     </message>
     <message>
         <source>σ:</source>
-        <translation type="unfinished"></translation>
+        <translation>σ&#xa0;:</translation>
     </message>
     <message>
         <source>Map shows:</source>
-        <translation type="unfinished"></translation>
+        <translation>La carte montre&#xa0;:</translation>
     </message>
     <message>
         <source>&lt;span style=&apos;color:#143cdc&apos;&gt;━ true route&lt;/span&gt; &amp;nbsp; &lt;span style=&apos;color:#00a028&apos;&gt;━ estimated route&lt;/span&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;span style=&apos;color:#143cdc&apos;&gt;━ itinéraire réel&lt;/span&gt; &amp;nbsp; &lt;span style=&apos;color:#00a028&apos;&gt;━ itinéraire estimé&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Component:</source>
-        <translation type="unfinished"></translation>
+        <translation>Composante&#xa0;:</translation>
     </message>
     <message>
         <source>Route estimation (paper, Table XI)</source>
-        <translation type="unfinished"></translation>
+        <translation>Estimation d&apos;itinéraire (article, tableau XI)</translation>
     </message>
     <message>
         <source>Field along the route and in the fingerprint map (Figure 15)</source>
-        <translation type="unfinished"></translation>
+        <translation>Champ le long de l&apos;itinéraire et dans la carte des empreintes (figure 15)</translation>
     </message>
     <message>
         <source>True and estimated route (Figure 16)</source>
-        <translation type="unfinished"></translation>
+        <translation>Itinéraire réel et estimé (figure 16)</translation>
     </message>
     <message>
         <source>room known, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce connue, %1</translation>
     </message>
     <message>
         <source>global, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>global, %1</translation>
     </message>
     <message>
         <source>%1 [%2]</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 [%2]</translation>
     </message>
     <message>
         <source>%1 along the route</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 le long de l&apos;itinéraire</translation>
     </message>
     <message>
         <source>No route point lies within %1 m of a fingerprint.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun point d&apos;itinéraire n&apos;est à moins de %1 m d&apos;une empreinte.</translation>
     </message>
     <message>
         <source>The route has no %1 readings.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;itinéraire ne contient aucune mesure de %1.</translation>
     </message>
     <message>
         <source>Correlation of %1: r = %2. Mean over X&apos;, Y&apos;, Z&apos;: %3 (the paper: 0.93). %4 route points matched to the fingerprint within %5 m, %6 farther left out.</source>
-        <translation type="unfinished"></translation>
+        <translation>Corrélation de %1&#xa0;: r = %2. Moyenne sur X&apos;, Y&apos;, Z&apos;&#xa0;: %3 (l&apos;article&#xa0;: 0,93). %4 points d&apos;itinéraire associés à l&apos;empreinte à moins de %5 m, %6 plus éloignés écartés.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SensorConnectPanel</name>
     <message>
         <source>Serial port (USB)</source>
-        <translation type="unfinished"></translation>
+        <translation>Port série (USB)</translation>
     </message>
     <message>
         <source>Bluetooth classic (SPP)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bluetooth classique (SPP)</translation>
     </message>
     <message>
         <source>Bluetooth Low Energy</source>
-        <translation type="unfinished"></translation>
+        <translation>Bluetooth Low Energy</translation>
     </message>
     <message>
         <source>Replay a recording</source>
-        <translation type="unfinished"></translation>
+        <translation>Rejouer un enregistrement</translation>
     </message>
     <message>
         <source>Simulator (demo house)</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulateur (maison de démonstration)</translation>
     </message>
     <message>
         <source>The source as lodestone-cli --source takes it; you may edit it before connecting.</source>
-        <translation type="unfinished"></translation>
+        <translation>La source telle que lodestone-cli --source l&apos;accepte&#xa0;; vous pouvez la modifier avant de vous connecter.</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecter</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecter</translation>
     </message>
     <message>
         <source>Source</source>
-        <translation type="unfinished"></translation>
+        <translation>Source</translation>
     </message>
     <message>
         <source>Source URI</source>
-        <translation type="unfinished"></translation>
+        <translation>URI de la source</translation>
     </message>
     <message>
         <source>Choose a device first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez d&apos;abord un appareil.</translation>
     </message>
     <message>
         <source>Pick a listed port or type any device path, e.g. /dev/pts/3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisissez un port de la liste ou saisissez le chemin d&apos;un périphérique, p. ex. /dev/pts/3.</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Actualiser</translation>
     </message>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>Port</translation>
     </message>
     <message>
         <source>Baud</source>
-        <translation type="unfinished"></translation>
+        <translation>Débit (bauds)</translation>
     </message>
     <message>
         <source>Protocol</source>
-        <translation type="unfinished"></translation>
+        <translation>Protocole</translation>
     </message>
     <message>
         <source>Scan</source>
-        <translation type="unfinished"></translation>
+        <translation>Rechercher</translation>
     </message>
     <message>
         <source>Looks for Bluetooth devices for %1 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Recherche des appareils Bluetooth pendant %1 s.</translation>
     </message>
     <message>
         <source>devices found:</source>
-        <translation type="unfinished"></translation>
+        <translation>appareils trouvés&#xa0;:</translation>
     </message>
     <message>
         <source>Address</source>
-        <translation type="unfinished"></translation>
+        <translation>Adresse</translation>
     </message>
     <message>
         <source>Nordic Thingy:52 (motion service)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nordic Thingy:52 (service de mouvement)</translation>
     </message>
     <message>
         <source>Nordic UART (text lines)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nordic UART (lignes de texte)</translation>
     </message>
     <message>
         <source>Profile</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil</translation>
     </message>
     <message>
         <source>a raw log or walk CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>un journal brut ou un CSV de parcours</translation>
     </message>
     <message>
         <source>Browse…</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcourir…</translation>
     </message>
     <message>
         <source>real time</source>
-        <translation type="unfinished"></translation>
+        <translation>temps réel</translation>
     </message>
     <message>
         <source>4 × faster</source>
-        <translation type="unfinished"></translation>
+        <translation>4 × plus rapide</translation>
     </message>
     <message>
         <source>as fast as possible</source>
-        <translation type="unfinished"></translation>
+        <translation>aussi vite que possible</translation>
     </message>
     <message>
         <source>File</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse</translation>
     </message>
     <message>
         <source>Recordings (*.log *.csv *.txt);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrements (*.log *.csv *.txt);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source> Hz</source>
-        <translation type="unfinished"></translation>
+        <translation> Hz</translation>
     </message>
     <message>
         <source>Rate</source>
-        <translation type="unfinished"></translation>
+        <translation>Fréquence</translation>
     </message>
     <message>
         <source>Noise (σ)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bruit (σ)</translation>
     </message>
     <message>
         <source>A still sensor in the demo house&apos;s field.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un capteur immobile dans le champ de la maison de démonstration.</translation>
     </message>
     <message numerus="yes">
         <source>Bluetooth scan finished: %n device(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Recherche Bluetooth terminée&#xa0;: %n appareil.</numerusform>
+            <numerusform>Recherche Bluetooth terminée&#xa0;: %n appareils.</numerusform>
         </translation>
     </message>
     <message>
         <source>Scanning for Bluetooth devices…</source>
-        <translation type="unfinished"></translation>
+        <translation>Recherche d&apos;appareils Bluetooth…</translation>
     </message>
     <message>
         <source>  %1 dBm</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1 dBm</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SensorDiagnosticsPanel</name>
     <message>
         <source>Static test</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique</translation>
     </message>
     <message>
         <source>Interference test</source>
-        <translation type="unfinished"></translation>
+        <translation>Test d&apos;interférence</translation>
     </message>
     <message>
         <source>Static test done: %1 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique terminé&#xa0;: %1 échantillons.</translation>
     </message>
     <message>
         <source> samples</source>
-        <translation type="unfinished"></translation>
+        <translation> échantillons</translation>
     </message>
     <message>
-        <source>what is tested, e.g. ᳞sk, no hand contact”</source>
-        <translation type="unfinished"></translation>
+        <source>what is tested, e.g. “desk, no hand contact”</source>
+        <translation>ce qui est testé, p. ex. «&#xa0;bureau, sans contact de la main&#xa0;»</translation>
     </message>
     <message>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>%v / %m samples</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m échantillons</translation>
     </message>
     <message>
         <source>N:</source>
-        <translation type="unfinished"></translation>
+        <translation>N&#xa0;:</translation>
     </message>
     <message>
         <source>Hold the sensor still, away from metal and electronics, during the test.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tenez le capteur immobile, loin du métal et de l&apos;électronique, pendant le test.</translation>
     </message>
     <message>
         <source>Use as reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Utiliser comme référence</translation>
     </message>
     <message>
         <source>Compare the next run with this one (Table V: reference ÷ run × 100 %).</source>
-        <translation type="unfinished"></translation>
+        <translation>Comparer le prochain essai à celui-ci (tableau V&#xa0;: référence ÷ essai × 100 %).</translation>
     </message>
     <message>
         <source>Load reference…</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger une référence…</translation>
     </message>
     <message>
         <source>Clear reference</source>
-        <translation type="unfinished"></translation>
+        <translation>Effacer la référence</translation>
     </message>
     <message>
         <source>Save result…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le résultat…</translation>
     </message>
     <message>
         <source>This run is now the reference; run the test again to compare.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cet essai est maintenant la référence&#xa0;; relancez le test pour comparer.</translation>
     </message>
     <message>
         <source>Load a static test</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger un test statique</translation>
     </message>
     <message>
         <source>Save the static test</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le test statique</translation>
     </message>
     <message>
         <source>An event ends when the deviation falls below threshold − hysteresis.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un événement se termine lorsque l&apos;écart redescend sous seuil − hystérésis.</translation>
     </message>
     <message>
         <source>vector |B − B₀|</source>
-        <translation type="unfinished"></translation>
+        <translation>vecteur |B − B₀|</translation>
     </message>
     <message>
         <source>total intensity |F − F₀|</source>
-        <translation type="unfinished"></translation>
+        <translation>intensité totale |F − F₀|</translation>
     </message>
     <message>
         <source>Baseline</source>
-        <translation type="unfinished"></translation>
+        <translation>Ligne de base</translation>
     </message>
     <message>
         <source>Threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuil</translation>
     </message>
     <message>
         <source>Hysteresis</source>
-        <translation type="unfinished"></translation>
+        <translation>Hystérésis</translation>
     </message>
     <message>
         <source>Deviation of</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart de</translation>
     </message>
     <message>
         <source>Take baseline and watch</source>
-        <translation type="unfinished"></translation>
+        <translation>Prendre la ligne de base et surveiller</translation>
     </message>
     <message>
         <source>Stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêter</translation>
     </message>
     <message>
         <source>Save report…</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le rapport…</translation>
     </message>
     <message>
         <source> cm/s</source>
-        <translation type="unfinished"></translation>
+        <translation> cm/s</translation>
     </message>
     <message>
         <source>Table VI: the object&apos;s approach speed, for the range at which it started to interfere.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau VI&#xa0;: vitesse d&apos;approche de l&apos;objet, pour la distance à laquelle il a commencé à perturber le capteur.</translation>
     </message>
     <message>
         <source> s</source>
-        <translation type="unfinished"></translation>
+        <translation> s</translation>
     </message>
     <message>
         <source>When the object reached the sensor, in seconds after the baseline.</source>
-        <translation type="unfinished"></translation>
+        <translation>Moment où l&apos;objet a atteint le capteur, en secondes après la ligne de base.</translation>
     </message>
     <message>
         <source>Approach</source>
-        <translation type="unfinished"></translation>
+        <translation>Approche</translation>
     </message>
     <message>
         <source>contact at</source>
-        <translation type="unfinished"></translation>
+        <translation>contact à</translation>
     </message>
     <message>
         <source>Save the interference report</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le rapport d&apos;interférence</translation>
     </message>
     <message>
         <source>Saved %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 enregistré.</translation>
     </message>
     <message>
         <source>Static test running: keep the sensor still.</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique en cours&#xa0;: gardez le capteur immobile.</translation>
     </message>
     <message>
         <source>Cannot save the static test: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;enregistrer le test statique&#xa0;: %1</translation>
     </message>
     <message>
         <source>Saved the static test to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique enregistré dans %1.</translation>
     </message>
     <message>
         <source>Cannot load the static test: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de charger le test statique&#xa0;: %1</translation>
     </message>
     <message>
         <source>Reference loaded: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Référence chargée&#xa0;: %1.</translation>
     </message>
     <message>
         <source>Taking the baseline: keep objects away from the sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prise de la ligne de base&#xa0;: gardez les objets éloignés du capteur.</translation>
     </message>
     <message>
         <source>Restart</source>
-        <translation type="unfinished"></translation>
+        <translation>Redémarrer</translation>
     </message>
     <message>
         <source>Reference: %1 (%2 samples). Δ columns as the paper&apos;s Table V: reference ÷ this run × 100 %.</source>
-        <translation type="unfinished"></translation>
+        <translation>Référence&#xa0;: %1 (%2 échantillons). Colonnes Δ comme dans le tableau V de l&apos;article&#xa0;: référence ÷ cet essai × 100 %.</translation>
     </message>
     <message>
         <source>No reference: use a run or load a saved one to compare two runs or two sensors.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune référence&#xa0;: utilisez un essai ou chargez-en un enregistré pour comparer deux essais ou deux capteurs.</translation>
     </message>
     <message>
         <source>Not running</source>
-        <translation type="unfinished"></translation>
+        <translation>À l&apos;arrêt</translation>
     </message>
     <message>
         <source>Take a baseline with the sensor still, then bring the object closer.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prenez une ligne de base avec le capteur immobile, puis approchez l&apos;objet.</translation>
     </message>
     <message>
         <source>Baseline %1 %</source>
-        <translation type="unfinished"></translation>
+        <translation>Ligne de base %1 %</translation>
     </message>
     <message>
         <source>Keep objects away from the sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gardez les objets éloignés du capteur.</translation>
     </message>
     <message>
         <source>Clear</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune perturbation</translation>
     </message>
     <message>
         <source>Stopped (clear)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêté (aucune perturbation)</translation>
     </message>
     <message>
         <source>Interference</source>
-        <translation type="unfinished"></translation>
+        <translation>Interférence</translation>
     </message>
     <message>
         <source>Stopped (interference)</source>
-        <translation type="unfinished"></translation>
+        <translation>Arrêté (interférence)</translation>
     </message>
     <message>
         <source>Deviation %1 %2 (max %3 %2); baseline F %4 ± %5 %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart %1 %2 (max %3 %2)&#xa0;; ligne de base F %4 ± %5 %2</translation>
     </message>
     <message>
         <source>range ≈ %1 cm</source>
-        <translation type="unfinished"></translation>
+        <translation>distance ≈ %1 cm</translation>
     </message>
     <message>
         <source>range: needs an event, a speed and a contact time</source>
-        <translation type="unfinished"></translation>
+        <translation>distance&#xa0;: nécessite un événement, une vitesse et un instant de contact</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SensorLiveView</name>
     <message>
         <source>%1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 (%2)</translation>
     </message>
     <message>
         <source>X′, Y′, Z′ (sensor frame)</source>
-        <translation type="unfinished"></translation>
+        <translation>X′, Y′, Z′ (repère du capteur)</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>temps (s)</translation>
     </message>
     <message>
         <source>field (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>champ (%1)</translation>
     </message>
     <message>
         <source>F, total intensity</source>
-        <translation type="unfinished"></translation>
+        <translation>F, intensité totale</translation>
     </message>
     <message>
         <source>F (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>F (%1)</translation>
     </message>
     <message>
         <source>Y′ against X′</source>
-        <translation type="unfinished"></translation>
+        <translation>Y′ en fonction de X′</translation>
     </message>
     <message>
         <source>X′ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>X′ (%1)</translation>
     </message>
     <message>
         <source>Y′ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Y′ (%1)</translation>
     </message>
     <message>
         <source>Turn the sensor flat on the table: without a hard-iron offset the points lie on a circle around the origin.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tournez le capteur à plat sur la table&#xa0;: sans décalage de fer dur, les points se trouvent sur un cercle centré sur l&apos;origine.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SensorPage</name>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur</translation>
     </message>
     <message>
         <source>Statistics</source>
-        <translation type="unfinished"></translation>
+        <translation>Statistiques</translation>
     </message>
     <message>
         <source>Live</source>
-        <translation type="unfinished"></translation>
+        <translation>En direct</translation>
     </message>
     <message>
         <source>Diagnostics (paper, Sec. II-A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagnostics (article, sect. II-A)</translation>
     </message>
     <message>
         <source>Cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>Opening %1…</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouverture de %1…</translation>
     </message>
     <message>
         <source>Streaming from %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Flux actif depuis %1.</translation>
     </message>
     <message>
         <source>Disconnected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté.</translation>
     </message>
     <message>
         <source>No sensor connected</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur connecté</translation>
     </message>
     <message>
         <source>Streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>Flux actif</translation>
     </message>
     <message>
         <source>Connecting…</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion…</translation>
     </message>
     <message>
         <source>Disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté</translation>
     </message>
     <message>
         <source>Error</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur</translation>
     </message>
     <message>
         <source>%1 — %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — %2</translation>
     </message>
     <message>
         <source>Opening</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouverture</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SlamMapView</name>
     <message>
         <source>%1 — ATE %2 m</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — ATE %2 m</translation>
     </message>
     <message>
         <source>Odometry only</source>
-        <translation type="unfinished"></translation>
+        <translation>Odométrie seule</translation>
     </message>
     <message>
         <source>RatSLAM experience map</source>
-        <translation type="unfinished"></translation>
+        <translation>Carte d&apos;expériences RatSLAM</translation>
     </message>
     <message>
         <source>odometry only</source>
-        <translation type="unfinished"></translation>
+        <translation>odométrie seule</translation>
     </message>
     <message>
         <source>RatSLAM path</source>
-        <translation type="unfinished"></translation>
+        <translation>trajectoire RatSLAM</translation>
     </message>
     <message>
         <source>link</source>
-        <translation type="unfinished"></translation>
+        <translation>lien</translation>
     </message>
     <message>
         <source>experience</source>
-        <translation type="unfinished"></translation>
+        <translation>expérience</translation>
     </message>
     <message>
         <source>current experience</source>
-        <translation type="unfinished"></translation>
+        <translation>expérience actuelle</translation>
     </message>
     <message>
         <source>ground truth (rigidly aligned)</source>
-        <translation type="unfinished"></translation>
+        <translation>vérité terrain (alignée rigidement)</translation>
     </message>
     <message>
         <source>x (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>x (m)</translation>
     </message>
     <message>
         <source>y (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>y (m)</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SlamMatchChart</name>
     <message>
         <source>matched or new</source>
-        <translation type="unfinished"></translation>
+        <translation>apparié ou nouveau</translation>
     </message>
     <message>
         <source>false match (&gt; 1 m apart)</source>
-        <translation type="unfinished"></translation>
+        <translation>fausse correspondance (&gt; 1 m d&apos;écart)</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>temps (s)</translation>
     </message>
     <message>
         <source>false match (&gt; 1 m apart): %1</source>
-        <translation type="unfinished"></translation>
+        <translation>fausse correspondance (&gt; 1 m d&apos;écart)&#xa0;: %1</translation>
     </message>
     <message>
         <source>false matches: no ground truth</source>
-        <translation type="unfinished"></translation>
+        <translation>fausses correspondances&#xa0;: pas de vérité terrain</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SlamPage</name>
     <message>
         <source>Input</source>
-        <translation type="unfinished"></translation>
+        <translation>Entrée</translation>
     </message>
     <message>
         <source>What RatSLAM runs on: the simulated robot in the demo house, a walk of the current site, or a walk CSV file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce sur quoi RatSLAM fonctionne&#xa0;: le robot simulé dans la maison de démonstration, un parcours du site actuel ou un fichier CSV de parcours.</translation>
     </message>
     <message>
         <source>Odometry</source>
-        <translation type="unfinished"></translation>
+        <translation>Odométrie</translation>
     </message>
     <message>
         <source>wheel v, w columns</source>
-        <translation type="unfinished"></translation>
+        <translation>colonnes de roues v, w</translation>
     </message>
     <message>
         <source>pedestrian dead reckoning</source>
-        <translation type="unfinished"></translation>
+        <translation>navigation à l&apos;estime piétonne</translation>
     </message>
     <message>
         <source>ground truth + noise (simulated)</source>
-        <translation type="unfinished"></translation>
+        <translation>vérité terrain + bruit (simulé)</translation>
     </message>
     <message>
         <source>Odometry of a replayed walk: its v, w columns, steps detected on its accelerometer, or simulated from its ground truth with the Kok-Solin noise and bias model (labelled as simulated in every export).</source>
-        <translation type="unfinished"></translation>
+        <translation>Odométrie d&apos;un parcours rejoué&#xa0;: ses colonnes v, w, les pas détectés sur son accéléromètre, ou simulée à partir de sa vérité terrain avec le modèle de bruit et de biais de Kok-Solin (indiquée comme simulée dans chaque export).</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>Exécution</translation>
     </message>
     <message>
         <source>Start</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished"></translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <source>Step</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas suivant</translation>
     </message>
     <message>
         <source>Reset</source>
-        <translation type="unfinished"></translation>
+        <translation>Réinitialiser</translation>
     </message>
     <message>
         <source>Run one step (one sample) of RatSLAM.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exécuter un pas (un échantillon) de RatSLAM.</translation>
     </message>
     <message>
         <source>Back to step 0 with the parameters shown.</source>
-        <translation type="unfinished"></translation>
+        <translation>Revenir au pas 0 avec les paramètres affichés.</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse</translation>
     </message>
     <message>
         <source>real time</source>
-        <translation type="unfinished"></translation>
+        <translation>temps réel</translation>
     </message>
     <message>
         <source>5×</source>
-        <translation type="unfinished"></translation>
+        <translation>5×</translation>
     </message>
     <message>
         <source>20×</source>
-        <translation type="unfinished"></translation>
+        <translation>20×</translation>
     </message>
     <message>
         <source>as fast as possible</source>
-        <translation type="unfinished"></translation>
+        <translation>aussi vite que possible</translation>
     </message>
     <message>
         <source>Export run…</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter l&apos;exécution…</translation>
     </message>
     <message>
         <source>Write the experience map (JSON, CSV), trajectories, template and experience ids over time, the parameters and the summary into a folder.</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire dans un dossier la carte d&apos;expériences (JSON, CSV), les trajectoires, les identifiants de modèle et d&apos;expérience au cours du temps, les paramètres et le résumé.</translation>
     </message>
     <message>
         <source>Parameters</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres</translation>
     </message>
     <message>
         <source>Changed parameters apply at Reset.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les paramètres modifiés s&apos;appliquent à la réinitialisation.</translation>
     </message>
     <message>
         <source>View templates over time</source>
-        <translation type="unfinished"></translation>
+        <translation>Modèles de vue au cours du temps</translation>
     </message>
     <message>
         <source>template id</source>
-        <translation type="unfinished"></translation>
+        <translation>identifiant de modèle</translation>
     </message>
     <message>
         <source>Experiences over time</source>
-        <translation type="unfinished"></translation>
+        <translation>Expériences au cours du temps</translation>
     </message>
     <message>
         <source>experience id</source>
-        <translation type="unfinished"></translation>
+        <translation>identifiant d&apos;expérience</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>État</translation>
     </message>
     <message>
         <source>Pose cell activity summed over heading (x right, y up; wraps on both axes).</source>
-        <translation type="unfinished"></translation>
+        <translation>Activité des cellules de pose sommée sur le cap (x vers la droite, y vers le haut&#xa0;; bouclage sur les deux axes).</translation>
     </message>
     <message>
         <source>Pose cells (x-y, summed over θ)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules de pose (x-y, sommées sur θ)</translation>
     </message>
     <message>
         <source>Parameters not accepted: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres refusés&#xa0;: %1</translation>
     </message>
     <message>
         <source>Demo robot: 4 laps of the house</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot de démonstration&#xa0;: 4 tours de la maison</translation>
     </message>
     <message>
         <source>Demo robot, paper %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot de démonstration, article %1</translation>
     </message>
     <message>
         <source>Walk: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcours&#xa0;: %1</translation>
     </message>
     <message>
         <source>Walk CSV file…</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier CSV de parcours…</translation>
     </message>
     <message>
         <source>Live sensor (unavailable)</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur en direct (indisponible)</translation>
     </message>
     <message>
         <source>Open walk CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Ouvrir un CSV de parcours</translation>
     </message>
     <message>
         <source>Walk CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV de parcours (*.csv)</translation>
     </message>
     <message>
         <source>4 laps through the house</source>
-        <translation type="unfinished"></translation>
+        <translation>4 tours de la maison</translation>
     </message>
     <message>
         <source>Demo robot: %1 at 0.5 m/s, 5 Hz; wheel odometry with noise and a gyro that over-reads turns by 5 %. Ground truth known.</source>
-        <translation type="unfinished"></translation>
+        <translation>Robot de démonstration&#xa0;: %1 à 0,5 m/s, 5 Hz&#xa0;; odométrie des roues bruitée et gyroscope qui surestime les virages de 5 %. Vérité terrain connue.</translation>
     </message>
     <message>
         <source>%1: %2 samples, odometry %3%4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: %2 échantillons, odométrie %3%4</translation>
     </message>
     <message>
         <source>Walk CSV: %1 (choose again to open another)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV de parcours&#xa0;: %1 (choisissez à nouveau pour en ouvrir un autre)</translation>
     </message>
     <message>
         <source>Exported the run (map, trajectories, matches, parameters, summary) to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Exécution exportée (carte, trajectoires, correspondances, paramètres, résumé) vers %1</translation>
     </message>
     <message>
         <source>Export RatSLAM run to folder</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter l&apos;exécution RatSLAM vers un dossier</translation>
     </message>
     <message>
         <source>Restart</source>
-        <translation type="unfinished"></translation>
+        <translation>Redémarrer</translation>
     </message>
     <message>
         <source>step %1 of %2
@@ -2116,302 +2166,312 @@ templates %3
 experiences %4
 links %5
 loop closures %6</source>
-        <translation type="unfinished"></translation>
+        <translation>pas %1 sur %2
+modèles %3
+expériences %4
+liens %5
+fermetures de boucle %6</translation>
     </message>
     <message>
         <source>
 false matches %1 %
 ATE odometry %2 m
 ATE RatSLAM %3 m</source>
-        <translation type="unfinished"></translation>
+        <translation>
+fausses correspondances %1 %
+ATE odométrie %2 m
+ATE RatSLAM %3 m</translation>
     </message>
     <message>
         <source>
 no ground truth:
 no trajectory error</source>
-        <translation type="unfinished"></translation>
+        <translation>
+pas de vérité terrain&#xa0;:
+pas d&apos;erreur de trajectoire</translation>
     </message>
     <message>
         <source>
 %1 steps moved &gt; 1 cell</source>
-        <translation type="unfinished"></translation>
+        <translation>
+%1 pas avec déplacement &gt; 1 cellule</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SlamParamsPanel</name>
     <message>
         <source>&lt;b&gt;Table XII&lt;/b&gt; (paper defaults)</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Tableau XII&lt;/b&gt; (valeurs par défaut de l&apos;article)</translation>
     </message>
     <message>
         <source>Match threshold</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuil de correspondance</translation>
     </message>
     <message>
         <source>Local view: a new view template is made when the best match weight (product of Gaussian kernels over the field components) is below this. Paper: 0.5.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vue locale&#xa0;: un nouveau modèle de vue est créé lorsque le poids de la meilleure correspondance (produit de noyaux gaussiens sur les composantes du champ) est inférieur à cette valeur. Article&#xa0;: 0,5.</translation>
     </message>
     <message>
         <source>Recency (samples)</source>
-        <translation type="unfinished"></translation>
+        <translation>Récence (échantillons)</translation>
     </message>
     <message>
         <source>Templates created within this many samples are not match candidates, so the reading just taken does not match itself (40 samples = 8 s at 5 Hz). Paper: 40.</source>
-        <translation type="unfinished"></translation>
+        <translation>Les modèles créés depuis moins de ce nombre d&apos;échantillons ne sont pas candidats à la correspondance, afin que la mesure qui vient d&apos;être prise ne corresponde pas à elle-même (40 échantillons = 8 s à 5 Hz). Article&#xa0;: 40.</translation>
     </message>
     <message>
         <source>Pose cells x-y</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules de pose x-y</translation>
     </message>
     <message>
         <source>Number of pose cells along x and along y; the network wraps, so the space covered is this times the cell size. Paper: 37.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre de cellules de pose selon x et selon y&#xa0;; le réseau boucle sur lui-même, donc l&apos;espace couvert vaut ce nombre fois la taille de cellule. Article&#xa0;: 37.</translation>
     </message>
     <message>
         <source>Injection energy</source>
-        <translation type="unfinished"></translation>
+        <translation>Énergie d&apos;injection</translation>
     </message>
     <message>
         <source>Energy a matched view template injects at the pose cells it was remembered with; larger values snap the packet faster but also to false matches. Paper: 0.03.</source>
-        <translation type="unfinished"></translation>
+        <translation>Énergie qu&apos;un modèle de vue apparié injecte dans les cellules de pose auxquelles il a été mémorisé&#xa0;; des valeurs plus grandes recentrent le paquet plus vite, mais aussi sur de fausses correspondances. Article&#xa0;: 0,03.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Local view&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Vue locale&lt;/b&gt;</translation>
     </message>
     <message>
         <source>Kernel sigma (µT)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sigma du noyau (µT)</translation>
     </message>
     <message>
         <source>Standard deviation of the Gaussian kernel comparing a reading with a template, per component. Paper: 0.67 µT.</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type du noyau gaussien comparant une mesure à un modèle, par composante. Article&#xa0;: 0,67 µT.</translation>
     </message>
     <message>
         <source>X&apos;, Y&apos;, Z&apos; (paper)</source>
-        <translation type="unfinished"></translation>
+        <translation>X&apos;, Y&apos;, Z&apos; (article)</translation>
     </message>
     <message>
         <source>H, Z (heading-invariant)</source>
-        <translation type="unfinished"></translation>
+        <translation>H, Z (indépendant du cap)</translation>
     </message>
     <message>
         <source>F, H, Z (heading-invariant)</source>
-        <translation type="unfinished"></translation>
+        <translation>F, H, Z (indépendant du cap)</translation>
     </message>
     <message>
         <source>F only</source>
-        <translation type="unfinished"></translation>
+        <translation>F seul</translation>
     </message>
     <message>
         <source>What a template holds: the sensor-frame components of the paper&apos;s eq. (7), or the tilt-compensated horizontal and vertical intensities, which do not change with the device&apos;s heading (hand-held devices).</source>
-        <translation type="unfinished"></translation>
+        <translation>Contenu d&apos;un modèle&#xa0;: les composantes dans le repère du capteur de l&apos;équation (7) de l&apos;article, ou les intensités horizontale et verticale compensées en inclinaison, qui ne varient pas avec le cap de l&apos;appareil (appareils tenus à la main).</translation>
     </message>
     <message>
         <source>Components</source>
-        <translation type="unfinished"></translation>
+        <translation>Composantes</translation>
     </message>
     <message>
         <source>Sequence length</source>
-        <translation type="unfinished"></translation>
+        <translation>Longueur de séquence</translation>
     </message>
     <message>
         <source>Readings per template, resampled by distance travelled (1 = a single reading, the paper). Longer sequences are more distinctive.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesures par modèle, rééchantillonnées selon la distance parcourue (1 = une seule mesure, comme l&apos;article). Les séquences plus longues sont plus distinctives.</translation>
     </message>
     <message>
         <source>&lt;b&gt;Pose cells and experience map&lt;/b&gt;</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt;b&gt;Cellules de pose et carte d&apos;expériences&lt;/b&gt;</translation>
     </message>
     <message>
         <source>Cell size (m)</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille de cellule (m)</translation>
     </message>
     <message>
         <source>Metres per pose cell in x and y; one step should move the packet at most one cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>Mètres par cellule de pose en x et en y&#xa0;; un pas doit déplacer le paquet d&apos;au plus une cellule.</translation>
     </message>
     <message>
         <source>Pose cells θ</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules de pose θ</translation>
     </message>
     <message>
         <source>Number of heading cells (36 = 10° each, RatSLAM default).</source>
-        <translation type="unfinished"></translation>
+        <translation>Nombre de cellules de cap (36 = 10° chacune, valeur par défaut de RatSLAM).</translation>
     </message>
     <message>
         <source>Experience threshold (cells)</source>
-        <translation type="unfinished"></translation>
+        <translation>Seuil d&apos;expérience (cellules)</translation>
     </message>
     <message>
         <source>A new experience when the pose-cell estimate moves further than this from the current experience (x, y and θ cells combined). RatSLAM default: 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une nouvelle expérience est créée lorsque l&apos;estimation des cellules de pose s&apos;éloigne de l&apos;expérience actuelle de plus que cette valeur (cellules x, y et θ combinées). Valeur par défaut de RatSLAM&#xa0;: 2.</translation>
     </message>
     <message>
         <source>Map correction</source>
-        <translation type="unfinished"></translation>
+        <translation>Correction de la carte</translation>
     </message>
     <message>
         <source>Share of each link&apos;s error corrected per relaxation pass of the experience map. RatSLAM default: 0.5.</source>
-        <translation type="unfinished"></translation>
+        <translation>Part de l&apos;erreur de chaque lien corrigée à chaque passe de relaxation de la carte d&apos;expériences. Valeur par défaut de RatSLAM&#xa0;: 0,5.</translation>
     </message>
     <message>
         <source>Relaxation passes</source>
-        <translation type="unfinished"></translation>
+        <translation>Passes de relaxation</translation>
     </message>
     <message>
         <source>Relaxation passes over all links after every change of the map. RatSLAM default: 10.</source>
-        <translation type="unfinished"></translation>
+        <translation>Passes de relaxation sur tous les liens après chaque modification de la carte. Valeur par défaut de RatSLAM&#xa0;: 10.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::StatisticsPage</name>
     <message>
         <source>Field variation and coverage per site (paper, Tables VII–VIII)</source>
-        <translation type="unfinished"></translation>
+        <translation>Variation du champ et couverture par site (article, tableaux VII–VIII)</translation>
     </message>
     <message>
         <source>σ is the standard deviation of a component over all fingerprints of the site: the larger it is, the more the field changes from cell to cell and the easier cells are to tell apart. The paper measured σ X′/Y′/Z′ of 5.70/4.63/5.11 µT in a house, 5.49/5.52/4.65 in an apartment and 6.99/4.84/8.08 in a lab (Table VII), against 1.45/1.28/0.55 in a garden and 3.53/3.30/2.65 in a street (Table VIII).</source>
-        <translation type="unfinished"></translation>
+        <translation>σ est l&apos;écart type d&apos;une composante sur toutes les empreintes du site&#xa0;: plus il est grand, plus le champ varie d&apos;une cellule à l&apos;autre et plus les cellules sont faciles à distinguer. L&apos;article a mesuré des σ X′/Y′/Z′ de 5,70/4,63/5,11 µT dans une maison, 5,49/5,52/4,65 dans un appartement et 6,99/4,84/8,08 dans un laboratoire (tableau VII), contre 1,45/1,28/0,55 dans un jardin et 3,53/3,30/2,65 dans une rue (tableau VIII).</translation>
     </message>
 </context>
 <context>
     <name>lodestone::app::SurveyPage</name>
     <message>
         <source>%v / %m samples, %1 s left</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m échantillons, %1 s restantes</translation>
     </message>
     <message>
         <source>%v / %m samples</source>
-        <translation type="unfinished"></translation>
+        <translation>%v / %m échantillons</translation>
     </message>
     <message>
         <source>Sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Capteur</translation>
     </message>
     <message>
         <source>Use the simulated sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Utiliser le capteur simulé</translation>
     </message>
     <message>
         <source>A sensor without hardware in the demo building&apos;s field; it moves to each cell you capture.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un capteur sans matériel dans le champ du bâtiment de démonstration&#xa0;; il se déplace vers chaque cellule que vous acquérez.</translation>
     </message>
     <message>
         <source>Survey progress</source>
-        <translation type="unfinished"></translation>
+        <translation>Avancement du relevé</translation>
     </message>
     <message>
         <source>Re-capture</source>
-        <translation type="unfinished"></translation>
+        <translation>Réacquérir</translation>
     </message>
     <message>
         <source>Keep</source>
-        <translation type="unfinished"></translation>
+        <translation>Conserver</translation>
     </message>
     <message>
         <source>Undo</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Undone: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulé&#xa0;: %1</translation>
     </message>
     <message>
         <source>Redo</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétablir</translation>
     </message>
     <message>
         <source>Redone: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Rétabli&#xa0;: %1</translation>
     </message>
     <message>
         <source>A capture is running: wait for it or cancel it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une acquisition est en cours&#xa0;: attendez sa fin ou annulez-la d&apos;abord.</translation>
     </message>
     <message>
         <source>No sensor. Connect one on the Sensor page, or use the simulated sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur. Connectez-en un sur la page Capteur ou utilisez le capteur simulé.</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: %2</translation>
     </message>
     <message>
         <source>No captures yet</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune acquisition pour l&apos;instant</translation>
     </message>
     <message>
         <source>Not yet on disk: the first capture creates an autosave file.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore sur le disque&#xa0;: la première acquisition crée un fichier de sauvegarde automatique.</translation>
     </message>
     <message>
         <source>Every cell is saved as it completes, to the autosave file %1. Use File → Save As to name it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chaque cellule est enregistrée dès qu&apos;elle est terminée, dans le fichier de sauvegarde automatique %1. Utilisez Fichier → Enregistrer sous pour lui donner un nom.</translation>
     </message>
     <message>
         <source>Every cell is saved to %1 as it completes.</source>
-        <translation type="unfinished"></translation>
+        <translation>Chaque cellule est enregistrée dans %1 dès qu&apos;elle est terminée.</translation>
     </message>
     <message>
         <source>Capture</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition</translation>
     </message>
     <message>
         <source> samples</source>
-        <translation type="unfinished"></translation>
+        <translation> échantillons</translation>
     </message>
     <message>
         <source>Samples averaged per cell (the paper uses 200).</source>
-        <translation type="unfinished"></translation>
+        <translation>Échantillons moyennés par cellule (l&apos;article en utilise 200).</translation>
     </message>
     <message>
         <source>Per cell:</source>
-        <translation type="unfinished"></translation>
+        <translation>Par cellule&#xa0;:</translation>
     </message>
     <message>
         <source> µT</source>
-        <translation type="unfinished"></translation>
+        <translation> µT</translation>
     </message>
     <message>
         <source>A capture whose standard deviation exceeds this on any component is flagged as unstable.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une acquisition dont l&apos;écart type dépasse cette valeur sur une composante est signalée comme instable.</translation>
     </message>
     <message>
         <source>Stability limit (sd):</source>
-        <translation type="unfinished"></translation>
+        <translation>Limite de stabilité (écart type)&#xa0;:</translation>
     </message>
     <message>
         <source>Hold the sensor still</source>
-        <translation type="unfinished"></translation>
+        <translation>Tenez le capteur immobile</translation>
     </message>
     <message>
         <source>Cancel capture</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler l&apos;acquisition</translation>
     </message>
     <message>
         <source>Click an empty cell on the plan to capture it; click a captured one to select it.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur une cellule vide du plan pour l&apos;acquérir&#xa0;; cliquez sur une cellule acquise pour la sélectionner.</translation>
     </message>
     <message>
         <source>Selected cell</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellule sélectionnée</translation>
     </message>
     <message>
         <source>Note for this cell (e.g. “next to the radiator”)</source>
-        <translation type="unfinished"></translation>
+        <translation>Note pour cette cellule (p. ex. «&#xa0;à côté du radiateur&#xa0;»)</translation>
     </message>
     <message>
         <source>Delete</source>
-        <translation type="unfinished"></translation>
+        <translation>Supprimer</translation>
     </message>
     <message>
         <source>No cell selected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune cellule sélectionnée.</translation>
     </message>
     <message>
         <source>Cell at (%1, %2) m</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellule en (%1, %2) m</translation>
     </message>
     <message>
         <source>
@@ -2419,1231 +2479,1365 @@ F %1 µT (sd %2)
 X&apos; %3, Y&apos; %4, Z&apos; %5 µT
 %6 samples, largest sd %7 µT%8
 %9, %10</source>
-        <translation type="unfinished"></translation>
+        <translation>
+F %1 µT (é.t. %2)
+X&apos; %3, Y&apos; %4, Z&apos; %5 µT
+%6 échantillons, plus grand é.t. %7 µT%8
+%9, %10</translation>
     </message>
     <message>
         <source> — unstable</source>
-        <translation type="unfinished"></translation>
+        <translation> — instable</translation>
     </message>
     <message>
         <source>
 Capturing…</source>
-        <translation type="unfinished"></translation>
+        <translation>
+Acquisition…</translation>
     </message>
     <message>
         <source>
 Not captured yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>
+Pas encore acquise.</translation>
     </message>
     <message>
         <source>Walk mode</source>
-        <translation type="unfinished"></translation>
+        <translation>Mode parcours</translation>
     </message>
     <message>
         <source>Start walk</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer le parcours</translation>
     </message>
     <message>
         <source>Finish</source>
-        <translation type="unfinished"></translation>
+        <translation>Terminer</translation>
     </message>
     <message>
         <source>Cancel</source>
-        <translation type="unfinished"></translation>
+        <translation>Annuler</translation>
     </message>
     <message>
         <source>Bin walks into cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Répartir les parcours en cellules</translation>
     </message>
     <message>
         <source>Average the walks&apos; samples per grid cell into fingerprints for the cells not captured yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenner les échantillons des parcours par cellule de la grille en empreintes, pour les cellules pas encore acquises.</translation>
     </message>
     <message>
         <source>Recording: %1 samples, %2 waypoints. Click the plan where you are as you pass landmarks.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement&#xa0;: %1 échantillons, %2 points de passage. Cliquez sur le plan à l&apos;endroit où vous êtes en passant des repères.</translation>
     </message>
     <message numerus="yes">
         <source>%n walk(s) stored for this site.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n parcours enregistré pour ce site.</numerusform>
+            <numerusform>%n parcours enregistrés pour ce site.</numerusform>
         </translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::core</name>
+    <message>
+        <source>gaps %1 % &gt;= %2 %</source>
+        <translation>lacunes %1 % &gt;= %2 %</translation>
+    </message>
+    <message>
+        <source>variance %1 % &gt;= %2 %</source>
+        <translation>variance %1 % &gt;= %2 %</translation>
+    </message>
+    <message>
+        <source>wobble %1 % &gt;= %2 %</source>
+        <translation>oscillation %1 % &gt;= %2 %</translation>
+    </message>
+    <message>
+        <source>fit error %1 % &gt;= %2 %</source>
+        <translation>erreur d&apos;ajustement %1 % &gt;= %2 %</translation>
+    </message>
+    <message>
+        <source>field %1 uT outside the accepted geomagnetic range</source>
+        <translation>champ %1 µT hors de la plage géomagnétique acceptée</translation>
+    </message>
+    <message>
+        <source>field %1 uT is %2 % from the expected %3 uT</source>
+        <translation>champ %1 µT à %2 % des %3 µT attendus</translation>
+    </message>
+    <message>
+        <source>requested: circle fit in the %1 plane (rotation about %2&apos;)</source>
+        <translation>demandé&#xa0;: ajustement de cercle dans le plan %1 (rotation autour de %2&apos;)</translation>
+    </message>
+    <message>
+        <source>requested: %1 (%2-parameter fit)</source>
+        <translation>demandé&#xa0;: %1 (ajustement à %2 paramètres)</translation>
+    </message>
+    <message>
+        <source>auto: the samples lie in a plane (thickness %1 &lt; %2): a planar rotation about %3&apos;, circle fit in the %4 plane; the %3&apos; offset is not observable</source>
+        <translation>auto&#xa0;: les échantillons sont dans un plan (épaisseur %1 &lt; %2)&#xa0;: rotation plane autour de %3&apos;, ajustement de cercle dans le plan %4&#xa0;; le décalage %3&apos; n&apos;est pas observable</translation>
+    </message>
+    <message>
+        <source>auto: sphere (hard iron only)</source>
+        <translation>auto&#xa0;: sphère (fer dur seulement)</translation>
+    </message>
+    <message>
+        <source>auto: %1: fit error %2 % against %3 % for the %4 (%5 samples, gaps %6 %)</source>
+        <translation>auto&#xa0;: %1&#xa0;: erreur d&apos;ajustement %2 % contre %3 % pour %4 (%5 échantillons, lacunes %6 %)</translation>
+    </message>
+    <message>
+        <source>auto: sphere (hard iron only); the ellipsoids did not improve the fit by the margin</source>
+        <translation>auto&#xa0;: sphère (fer dur seulement)&#xa0;; les ellipsoïdes n&apos;ont pas assez amélioré l&apos;ajustement</translation>
+    </message>
+    <message>
+        <source>auto: sphere (hard iron only); %1</source>
+        <translation>auto&#xa0;: sphère (fer dur seulement)&#xa0;; %1</translation>
+    </message>
+    <message>
+        <source>the database has no rooms</source>
+        <translation>la base de données n&apos;a pas de pièces</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models</name>
     <message>
         <source>the device is held at the survey&apos;s orientation</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;appareil est tenu dans l&apos;orientation du relevé</translation>
     </message>
     <message>
         <source>Orientation fixed: %1, so the sensor axes point as they did during the survey.</source>
-        <translation type="unfinished"></translation>
+        <translation>Orientation fixe&#xa0;: %1, de sorte que les axes du capteur pointent comme pendant le relevé.</translation>
     </message>
     <message>
         <source>Waiting for the first sample to show whether the sensor reports gravity.</source>
-        <translation type="unfinished"></translation>
+        <translation>En attente du premier échantillon pour savoir si le capteur fournit la gravité.</translation>
     </message>
     <message>
         <source>The sensor reports gravity, so the tilt-compensated horizontal and vertical components do not depend on how it is held.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur fournit la gravité&#xa0;: les composantes horizontale et verticale compensées en inclinaison ne dépendent donc pas de la façon dont il est tenu.</translation>
     </message>
     <message>
         <source>The sensor reports gravity, but the database was surveyed without it (it has no tilt-compensated H, Z), so only the total intensity is comparable.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur fournit la gravité, mais la base de données a été relevée sans elle (elle n&apos;a pas de H, Z compensés en inclinaison)&#xa0;: seule l&apos;intensité totale est donc comparable.</translation>
     </message>
     <message>
         <source>The sensor reports no gravity, and only the total intensity does not depend on the device&apos;s orientation.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur ne fournit pas la gravité, et seule l&apos;intensité totale ne dépend pas de l&apos;orientation de l&apos;appareil.</translation>
     </message>
     <message>
         <source>total intensity |B|, independent of how the device is held</source>
-        <translation type="unfinished"></translation>
+        <translation>intensité totale |B|, indépendante de la façon dont l&apos;appareil est tenu</translation>
     </message>
     <message>
         <source>sensor x axis (depends on heading)</source>
-        <translation type="unfinished"></translation>
+        <translation>axe x du capteur (dépend du cap)</translation>
     </message>
     <message>
         <source>sensor y axis (depends on heading)</source>
-        <translation type="unfinished"></translation>
+        <translation>axe y du capteur (dépend du cap)</translation>
     </message>
     <message>
         <source>sensor z axis (vertical when the device is held level)</source>
-        <translation type="unfinished"></translation>
+        <translation>axe z du capteur (vertical lorsque l&apos;appareil est tenu à plat)</translation>
     </message>
     <message>
         <source>sensor-frame horizontal sqrt(X&apos;² + Y&apos;²), heading-invariant when level</source>
-        <translation type="unfinished"></translation>
+        <translation>horizontale dans le repère du capteur sqrt(X&apos;² + Y&apos;²), indépendante du cap à plat</translation>
     </message>
     <message>
         <source>tilt-compensated vertical component (needs gravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>composante verticale compensée en inclinaison (nécessite la gravité)</translation>
     </message>
     <message>
         <source>tilt-compensated horizontal component (needs gravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>composante horizontale compensée en inclinaison (nécessite la gravité)</translation>
     </message>
     <message>
         <source>The walk &apos;%1&apos; has fewer than two samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le parcours «&#xa0;%1&#xa0;» a moins de deux échantillons.</translation>
     </message>
     <message>
         <source>Odometry from ground truth needs a position for every sample; &apos;%1&apos; has none or a gap.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;odométrie issue de la vérité terrain nécessite une position pour chaque échantillon&#xa0;; «&#xa0;%1&#xa0;» n&apos;en a aucune ou présente une lacune.</translation>
     </message>
     <message>
         <source>Wheel odometry reads the v and w columns of a walk CSV; open the walk from its CSV file.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;odométrie des roues lit les colonnes v et w d&apos;un CSV de parcours&#xa0;; ouvrez le parcours depuis son fichier CSV.</translation>
     </message>
     <message>
         <source>No odometry for &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune odométrie pour «&#xa0;%1&#xa0;»&#xa0;: %2</translation>
     </message>
     <message>
         <source>Cannot read the walk %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de lire le parcours %1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::CalibrationStore</name>
     <message>
         <source>The calibration could not be stored in the project.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;étalonnage n&apos;a pas pu être enregistré dans le projet.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::CalibrationUploader</name>
     <message>
         <source>This sensor does not report its calibration back (it is no MotionCal-firmware device), so a calibration sent to it could not be confirmed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce capteur ne renvoie pas son étalonnage (ce n&apos;est pas un appareil à micrologiciel MotionCal)&#xa0;: un étalonnage qui lui serait envoyé ne pourrait donc pas être confirmé.</translation>
     </message>
     <message>
         <source>The calibration cannot be sent: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;étalonnage ne peut pas être envoyé&#xa0;: %1</translation>
     </message>
     <message>
         <source>The calibration could not be written to %1 (is it connected?).</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;étalonnage n&apos;a pas pu être écrit sur %1 (est-il connecté&#xa0;?).</translation>
     </message>
     <message>
         <source>Sent %1 bytes; waiting for the device to echo its new calibration…</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 octets envoyés&#xa0;; en attente du renvoi du nouvel étalonnage par l&apos;appareil…</translation>
     </message>
     <message>
         <source>Sending cancelled.</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoi annulé.</translation>
     </message>
     <message>
         <source>The device confirmed the calibration (its Cal1 and Cal2 echo match what was sent).</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil a confirmé l&apos;étalonnage (ses renvois Cal1 et Cal2 correspondent à ce qui a été envoyé).</translation>
     </message>
     <message>
         <source>offsets (Cal1)</source>
-        <translation type="unfinished"></translation>
+        <translation>décalages (Cal1)</translation>
     </message>
     <message>
         <source> and </source>
-        <translation type="unfinished"></translation>
+        <translation> et </translation>
     </message>
     <message>
         <source>soft-iron matrix (Cal2)</source>
-        <translation type="unfinished"></translation>
+        <translation>matrice de fer doux (Cal2)</translation>
     </message>
     <message>
         <source>The device echoed a different calibration: its %1 do not match what was sent. The device may not have stored it; send again.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil a renvoyé un étalonnage différent (écart sur&#xa0;: %1). Il ne l&apos;a peut-être pas enregistré&#xa0;; renvoyez-le.</translation>
     </message>
     <message>
         <source>No calibration echo from the device within %1 s; it may not have stored the calibration.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun renvoi d&apos;étalonnage par l&apos;appareil dans un délai de %1 s&#xa0;; il n&apos;a peut-être pas enregistré l&apos;étalonnage.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::CalibrationWizard</name>
     <message>
         <source>The sensor changed, so the calibration was restarted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a changé&#xa0;: l&apos;étalonnage a été recommencé.</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion</translation>
     </message>
     <message>
         <source>Live check</source>
-        <translation type="unfinished"></translation>
+        <translation>Contrôle en direct</translation>
     </message>
     <message>
         <source>Rotate</source>
-        <translation type="unfinished"></translation>
+        <translation>Rotation</translation>
     </message>
     <message>
         <source>Review</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérification</translation>
     </message>
     <message>
         <source>Save</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement</translation>
     </message>
     <message>
         <source>Waiting for samples from the sensor…</source>
-        <translation type="unfinished"></translation>
+        <translation>En attente d&apos;échantillons du capteur…</translation>
     </message>
     <message>
         <source>Uncalibrated |B| = %1 µT, within the Earth&apos;s field range (%2–%3 µT).</source>
-        <translation type="unfinished"></translation>
+        <translation>|B| non étalonné = %1 µT, dans la plage du champ terrestre (%2–%3 µT).</translation>
     </message>
     <message>
         <source>Uncalibrated |B| = %1 µT is outside the Earth&apos;s field range (%2–%3 µT): check the sensor&apos;s unit and scale, and keep it away from magnets, steel and electronics.</source>
-        <translation type="unfinished"></translation>
+        <translation>|B| non étalonné = %1 µT est hors de la plage du champ terrestre (%2–%3 µT)&#xa0;: vérifiez l&apos;unité et l&apos;échelle du capteur, et tenez-le éloigné des aimants, de l&apos;acier et de l&apos;électronique.</translation>
     </message>
     <message>
         <source>Connect a sensor on the Sensor page first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez d&apos;abord un capteur sur la page Capteur.</translation>
     </message>
     <message>
         <source>No calibration can be made from these samples yet: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun étalonnage ne peut encore être calculé à partir de ces échantillons&#xa0;: %1</translation>
     </message>
     <message>
         <source>the metrics have not yet been good together</source>
-        <translation type="unfinished"></translation>
+        <translation>les indicateurs n&apos;ont pas encore été bons simultanément</translation>
     </message>
     <message>
         <source>This calibration is not acceptable yet: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cet étalonnage n&apos;est pas encore acceptable&#xa0;: %1.</translation>
     </message>
     <message>
         <source>; </source>
-        <translation type="unfinished"></translation>
+        <translation>&#xa0;; </translation>
     </message>
     <message>
         <source>There is no calibration to save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a aucun étalonnage à enregistrer.</translation>
     </message>
     <message>
         <source>Only an acceptable calibration can be sent to the device.</source>
-        <translation type="unfinished"></translation>
+        <translation>Seul un étalonnage acceptable peut être envoyé à l&apos;appareil.</translation>
     </message>
     <message>
         <source>Press Start to read the sensor&apos;s field.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cliquez sur Démarrer pour lire le champ du capteur.</translation>
     </message>
     <message>
         <source>Connect a sensor on the Sensor page, then press Start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez un capteur sur la page Capteur, puis cliquez sur Démarrer.</translation>
     </message>
     <message>
         <source>Hold the sensor still while its field is read.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tenez le capteur immobile pendant la lecture de son champ.</translation>
     </message>
     <message>
         <source>The field reads well. Press Rotate and turn the sensor slowly through every orientation.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le champ est correct. Cliquez sur Rotation et tournez lentement le capteur dans toutes les orientations.</translation>
     </message>
     <message>
         <source>Enough samples: press Review.</source>
-        <translation type="unfinished"></translation>
+        <translation>Assez d&apos;échantillons&#xa0;: cliquez sur Vérification.</translation>
     </message>
     <message>
         <source>Coverage and fit are good: press Review.</source>
-        <translation type="unfinished"></translation>
+        <translation>La couverture et l&apos;ajustement sont bons&#xa0;: cliquez sur Vérification.</translation>
     </message>
     <message>
         <source>Too fast: hold still a moment, then turn the sensor slowly and smoothly.</source>
-        <translation type="unfinished"></translation>
+        <translation>Trop rapide&#xa0;: restez immobile un instant, puis tournez le capteur lentement et régulièrement.</translation>
     </message>
     <message>
         <source>Rotate the sensor: tumble it slowly through every orientation (or one full turn flat on a table).</source>
-        <translation type="unfinished"></translation>
+        <translation>Tournez le capteur&#xa0;: faites-le basculer lentement dans toutes les orientations (ou un tour complet à plat sur une table).</translation>
     </message>
     <message>
         <source>Keep rotating: %1 of %2 regions still empty.</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuez la rotation&#xa0;: %1 régions sur %2 encore vides.</translation>
     </message>
     <message>
         <source>Keep rotating: %1 samples so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Continuez la rotation&#xa0;: %1 échantillons jusqu&apos;ici.</translation>
     </message>
     <message>
         <source>Check the circles, then Save.</source>
-        <translation type="unfinished"></translation>
+        <translation>Vérifiez les cercles, puis enregistrez.</translation>
     </message>
     <message>
         <source>Not acceptable yet: go back and rotate more.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore acceptable&#xa0;: revenez en arrière et tournez davantage.</translation>
     </message>
     <message>
         <source>Saved. Later samples of this sensor are corrected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistré. Les échantillons suivants de ce capteur sont corrigés.</translation>
     </message>
     <message>
         <source>Gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>Lacunes</translation>
     </message>
     <message>
         <source>Variance</source>
-        <translation type="unfinished"></translation>
+        <translation>Variance</translation>
     </message>
     <message>
         <source>Wobble</source>
-        <translation type="unfinished"></translation>
+        <translation>Oscillation</translation>
     </message>
     <message>
         <source>Fit error</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur d&apos;ajustement</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::CaptureSession</name>
     <message>
         <source>The sensor stopped sending samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a cessé d&apos;envoyer des échantillons.</translation>
     </message>
     <message>
         <source>The sensor was replaced.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a été remplacé.</translation>
     </message>
     <message>
         <source>A capture is already running.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une acquisition est déjà en cours.</translation>
     </message>
     <message>
         <source>No sensor is streaming: connect one on the Sensor page.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur n&apos;émet de flux&#xa0;: connectez-en un sur la page Capteur.</translation>
     </message>
     <message>
         <source>A capture needs at least one sample.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une acquisition nécessite au moins un échantillon.</translation>
     </message>
     <message>
         <source>The sensor reported an error.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a signalé une erreur.</translation>
     </message>
     <message>
         <source>The sensor disconnected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur s&apos;est déconnecté.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::DiagnosticsInterferenceModel</name>
     <message>
         <source>The sensor was changed; the interference test stopped.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a changé&#xa0;; le test d&apos;interférence s&apos;est arrêté.</translation>
     </message>
     <message>
         <source>ongoing</source>
-        <translation type="unfinished"></translation>
+        <translation>en cours</translation>
     </message>
     <message>
         <source>#</source>
-        <translation type="unfinished"></translation>
+        <translation>n°</translation>
     </message>
     <message>
         <source>Start (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Début (s)</translation>
     </message>
     <message>
         <source>End (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fin (s)</translation>
     </message>
     <message>
         <source>Duration (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Durée (s)</translation>
     </message>
     <message>
         <source>Peak deviation (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart maximal (%1)</translation>
     </message>
     <message>
-        <source>㥏 at peak (%1)</source>
-        <translation type="unfinished"></translation>
+        <source>ΔF at peak (%1)</source>
+        <translation>ΔF au maximum (%1)</translation>
     </message>
     <message>
         <source>Invalid interference test settings: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Paramètres du test d&apos;interférence invalides&#xa0;: %1.</translation>
     </message>
     <message>
         <source>Connect a sensor first: the interference test reads the streaming sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez d&apos;abord un capteur&#xa0;: le test d&apos;interférence lit le capteur qui émet le flux.</translation>
     </message>
     <message>
         <source>There is no interference test to save yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a encore aucun test d&apos;interférence à enregistrer.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::DiagnosticsStaticTestModel</name>
     <message>
         <source>The sensor was changed during the static test; the test was stopped after %1 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a changé pendant le test statique&#xa0;; le test a été arrêté après %1 échantillons.</translation>
     </message>
     <message>
         <source>The sensor failed during the static test; the test was stopped after %1 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur a rencontré une erreur pendant le test statique&#xa0;; le test a été arrêté après %1 échantillons.</translation>
     </message>
     <message>
         <source>%1 standard errors: above about 3 the shift is more than sensor noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 erreurs types&#xa0;: au-delà d&apos;environ 3, la variation dépasse le bruit du capteur.</translation>
     </message>
     <message>
         <source>As the paper&apos;s Table V: reference ÷ this run × 100 %; 100 % means equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Comme le tableau V de l&apos;article&#xa0;: référence ÷ cet essai × 100 %&#xa0;; 100 % signifie égal.</translation>
     </message>
     <message>
         <source>Component</source>
-        <translation type="unfinished"></translation>
+        <translation>Composante</translation>
     </message>
     <message>
         <source>μ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>μ (%1)</translation>
     </message>
     <message>
         <source>σ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>σ (%1)</translation>
     </message>
     <message>
         <source>Ref. μ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>μ réf. (%1)</translation>
     </message>
     <message>
         <source>Ref. σ (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>σ réf. (%1)</translation>
     </message>
     <message>
         <source>Δμ (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Δμ (%)</translation>
     </message>
     <message>
         <source>Δσ (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>Δσ (%)</translation>
     </message>
     <message>
         <source>Shift (%1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Variation (%1)</translation>
     </message>
     <message>
         <source>A static test needs at least 2 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un test statique nécessite au moins 2 échantillons.</translation>
     </message>
     <message>
         <source>Connect a sensor first: the static test reads the streaming sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connectez d&apos;abord un capteur&#xa0;: le test statique lit le capteur qui émet le flux.</translation>
     </message>
     <message>
         <source>Static test cancelled after %1 samples.</source>
-        <translation type="unfinished"></translation>
+        <translation>Test statique annulé après %1 échantillons.</translation>
     </message>
     <message>
         <source>previous run</source>
-        <translation type="unfinished"></translation>
+        <translation>essai précédent</translation>
     </message>
     <message>
         <source>There is no static test result to save yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a encore aucun résultat de test statique à enregistrer.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::EvaluationModel</name>
     <message>
         <source>With the room known every estimate is restricted to the true room.</source>
-        <translation type="unfinished"></translation>
+        <translation>Avec la pièce connue, chaque estimation est restreinte à la pièce réelle.</translation>
     </message>
     <message numerus="yes">
         <source>%n test position(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n position de test</numerusform>
+            <numerusform>%n positions de test</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n component(s) in the measurement model</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n composante dans le modèle de mesure</numerusform>
+            <numerusform>%n composantes dans le modèle de mesure</numerusform>
         </translation>
     </message>
     <message>
         <source>Mean [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne [m]</translation>
     </message>
     <message>
         <source>Median [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Médiane [m]</translation>
     </message>
     <message>
         <source>90th percentile [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>90e centile [m]</translation>
     </message>
     <message>
         <source>Min [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Min [m]</translation>
     </message>
     <message>
         <source>Max [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Max [m]</translation>
     </message>
     <message>
         <source>Within 1 m [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>À moins de 1 m [%]</translation>
     </message>
     <message>
         <source>Room correct [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce correcte [%]</translation>
     </message>
     <message>
         <source>No site is open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun site n&apos;est ouvert.</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::FieldStatisticsModel</name>
     <message>
         <source>sample standard deviation over the fingerprints (Tables VII-VIII)</source>
-        <translation type="unfinished"></translation>
+        <translation>écart type d&apos;échantillon sur les empreintes (tableaux VII-VIII)</translation>
     </message>
     <message>
         <source>fingerprints with a value of this component</source>
-        <translation type="unfinished"></translation>
+        <translation>empreintes ayant une valeur pour cette composante</translation>
     </message>
     <message>
         <source>Std [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type [%1]</translation>
     </message>
     <message>
         <source>Mean [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Moyenne [%1]</translation>
     </message>
     <message>
         <source>Min [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Min [%1]</translation>
     </message>
     <message>
         <source>Max [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Max [%1]</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::FingerprintTableModel</name>
     <message numerus="yes">
         <source>%n sample(s) from %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n échantillon de %1</numerusform>
+            <numerusform>%n échantillons de %1</numerusform>
         </translation>
     </message>
     <message>
         <source>standard deviation of F over the samples of the cell</source>
-        <translation type="unfinished"></translation>
+        <translation>écart type de F sur les échantillons de la cellule</translation>
     </message>
     <message>
         <source>number of samples averaged</source>
-        <translation type="unfinished"></translation>
+        <translation>nombre d&apos;échantillons moyennés</translation>
     </message>
     <message>
         <source>x [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>x [m]</translation>
     </message>
     <message>
         <source>y [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>y [m]</translation>
     </message>
     <message>
         <source>Room</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce</translation>
     </message>
     <message>
         <source>n</source>
-        <translation type="unfinished"></translation>
+        <translation>n</translation>
     </message>
     <message>
         <source>F [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>F [%1]</translation>
     </message>
     <message>
         <source>X&apos; [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>X&apos; [%1]</translation>
     </message>
     <message>
         <source>Y&apos; [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Y&apos; [%1]</translation>
     </message>
     <message>
         <source>Z&apos; [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>Z&apos; [%1]</translation>
     </message>
     <message>
         <source>H&apos; [%1]</source>
-        <translation type="unfinished"></translation>
+        <translation>H&apos; [%1]</translation>
     </message>
     <message>
-        <source>㰿 [%1]</source>
-        <translation type="unfinished"></translation>
+        <source>σF [%1]</source>
+        <translation>σF [%1]</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::HeatmapModel</name>
     <message>
         <source>Δ%1 [%2]</source>
-        <translation type="unfinished"></translation>
+        <translation>Δ%1 [%2]</translation>
     </message>
     <message>
         <source>%1 [%2]</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 [%2]</translation>
     </message>
     <message>
         <source>No site is open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun site n&apos;est ouvert.</translation>
     </message>
     <message>
         <source>No fingerprint of this site has %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune empreinte de ce site n&apos;a de valeur pour %1.</translation>
     </message>
     <message>
         <source>No grid cell was measured in both surveys.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune cellule de la grille n&apos;a été mesurée dans les deux relevés.</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::models::IoError</name>
+    <message>
+        <source>The file was not found.</source>
+        <translation>Le fichier est introuvable.</translation>
+    </message>
+    <message>
+        <source>This is not a Lodestone file.</source>
+        <translation>Ce n&apos;est pas un fichier Lodestone.</translation>
+    </message>
+    <message>
+        <source>The file was written by a newer Lodestone; update Lodestone to open it.</source>
+        <translation>Le fichier a été écrit par une version plus récente de Lodestone&#xa0;; mettez Lodestone à jour pour l&apos;ouvrir.</translation>
+    </message>
+    <message>
+        <source>The file is damaged; it was left as it is.</source>
+        <translation>Le fichier est endommagé&#xa0;; il a été laissé tel quel.</translation>
+    </message>
+    <message>
+        <source>The file&apos;s content is not in the expected format.</source>
+        <translation>Le contenu du fichier n&apos;est pas au format attendu.</translation>
+    </message>
+    <message>
+        <source>The file could not be written.</source>
+        <translation>Le fichier n&apos;a pas pu être écrit.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::LiveLocalizationModel</name>
     <message>
         <source>Off the map: for %1 s or longer, even the best-matching fingerprint differs from the reading by more than %2 σ in at least one of the compared components. A correct map explains a reading within 4 σ with probability 99.99 %; beyond it the device is outside the surveyed area, the sensor is not calibrated, or the room changed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Hors carte&#xa0;: depuis %1 s ou plus, même l&apos;empreinte qui correspond le mieux diffère de la mesure de plus de %2 σ sur au moins une des composantes comparées. Une carte correcte explique une mesure à 4 σ près avec une probabilité de 99,99 %&#xa0;; au-delà, l&apos;appareil est hors de la zone relevée, le capteur n&apos;est pas étalonné ou la pièce a changé.</translation>
     </message>
     <message>
         <source>Chosen by hand; automatic would compare %1. %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Choisi manuellement&#xa0;; le mode automatique comparerait %1. %2</translation>
     </message>
     <message>
         <source>The site has no fingerprints to localize against.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le site n&apos;a aucune empreinte par rapport à laquelle localiser.</translation>
     </message>
     <message>
         <source>Sample not localized: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Échantillon non localisé&#xa0;: %1.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::PlanEditor</name>
     <message>
         <source>Floor plans (*.png *.jpg *.jpeg *.pdf);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Plans d&apos;étage (*.png *.jpg *.jpeg *.pdf);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>Floor plans (*.png *.jpg *.jpeg);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Plans d&apos;étage (*.png *.jpg *.jpeg);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>No site is open.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun site n&apos;est ouvert.</translation>
     </message>
     <message>
         <source>The change could not be recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>La modification n&apos;a pas pu être enregistrée.</translation>
     </message>
     <message>
         <source>%1: not a readable PDF file.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: fichier PDF illisible.</translation>
     </message>
     <message numerus="yes">
         <source>%1 has %n page(s); page %2 does not exist.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 a %n page&#xa0;; la page %2 n&apos;existe pas.</numerusform>
+            <numerusform>%1 a %n pages&#xa0;; la page %2 n&apos;existe pas.</numerusform>
         </translation>
     </message>
     <message>
         <source>%1: page %2 could not be rendered.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: la page %2 n&apos;a pas pu être rendue.</translation>
     </message>
     <message>
         <source>This build of Lodestone cannot read PDF files (it was built without Qt PDF, Debian package qt6-pdf-dev). Export the page as PNG and import that.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cette version de Lodestone ne peut pas lire les fichiers PDF (elle a été compilée sans Qt PDF, paquet Debian qt6-pdf-dev). Exportez la page en PNG et importez celle-ci.</translation>
     </message>
     <message>
         <source>%1: cannot be read (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: lecture impossible (%2).</translation>
     </message>
     <message>
         <source>%1: not a PNG or JPEG image Lodestone can read.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: ce n&apos;est pas une image PNG ou JPEG lisible par Lodestone.</translation>
     </message>
     <message>
         <source>Import floor plan %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Import du plan d&apos;étage %1</translation>
     </message>
     <message>
         <source>Set plan scale to %1 m/px</source>
-        <translation type="unfinished"></translation>
+        <translation>Échelle du plan à %1 m/px</translation>
     </message>
     <message>
         <source>The new scale could not be recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>La nouvelle échelle n&apos;a pas pu être enregistrée.</translation>
     </message>
     <message>
         <source>The origin must be a point on the plan.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;origine doit être un point du plan.</translation>
     </message>
     <message>
         <source>Move the site origin</source>
-        <translation type="unfinished"></translation>
+        <translation>Déplacement de l&apos;origine du site</translation>
     </message>
     <message>
         <source>The new origin could not be recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>La nouvelle origine n&apos;a pas pu être enregistrée.</translation>
     </message>
     <message>
         <source>The grid cell must be between 0.1 m and 10 m.</source>
-        <translation type="unfinished"></translation>
+        <translation>La cellule de la grille doit mesurer entre 0,1 m et 10 m.</translation>
     </message>
     <message>
         <source>Set grid to %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Grille à %1 m</translation>
     </message>
     <message>
         <source>Room %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce %1</translation>
     </message>
     <message>
         <source>There is already a room called %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une pièce nommée %1 existe déjà.</translation>
     </message>
     <message>
         <source>A room needs at least three corners around a real area.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une pièce nécessite au moins trois coins délimitant une surface réelle.</translation>
     </message>
     <message>
         <source>Add room %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajout de la pièce %1</translation>
     </message>
     <message>
         <source>An obstacle needs an area (drag two opposite corners).</source>
-        <translation type="unfinished"></translation>
+        <translation>Un obstacle nécessite une surface (faites glisser entre deux coins opposés).</translation>
     </message>
     <message>
         <source>Mark obstacle</source>
-        <translation type="unfinished"></translation>
+        <translation>Marquage d&apos;un obstacle</translation>
     </message>
     <message>
         <source>Remove room %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Suppression de la pièce %1</translation>
     </message>
     <message>
         <source>Remove obstacle</source>
-        <translation type="unfinished"></translation>
+        <translation>Suppression de l&apos;obstacle</translation>
+    </message>
+    <message>
+        <source>Click a point away from the origin, in the direction the site&apos;s x axis should run.</source>
+        <translation>Cliquez sur un point éloigné de l&apos;origine, dans la direction que doit suivre l&apos;axe x du site.</translation>
+    </message>
+    <message>
+        <source>Turn the site x axis to %1°</source>
+        <translation>Tourner l&apos;axe x du site à %1°</translation>
+    </message>
+    <message>
+        <source>The new axis direction could not be recorded.</source>
+        <translation>La nouvelle direction de l&apos;axe n&apos;a pas pu être enregistrée.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::ProjectModel</name>
     <message>
         <source>%1: could not be read (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: lecture impossible (%2).</translation>
     </message>
     <message>
         <source>%1: could not be written (%2).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: écriture impossible (%2).</translation>
     </message>
     <message>
         <source>Cannot create the autosave folder %1: nothing was recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de créer le dossier de sauvegarde automatique %1&#xa0;: rien n&apos;a été enregistré.</translation>
     </message>
     <message>
         <source>Untitled</source>
-        <translation type="unfinished"></translation>
+        <translation>Sans titre</translation>
     </message>
     <message>
         <source>Cannot write the project file (%1): nothing was recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;écrire le fichier de projet (%1)&#xa0;: rien n&apos;a été enregistré.</translation>
     </message>
     <message>
         <source>The change was not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>La modification n&apos;a pas été enregistrée&#xa0;: %1</translation>
     </message>
     <message>
         <source>The fingerprint to delete is no longer in the project.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;empreinte à supprimer n&apos;est plus dans le projet.</translation>
     </message>
     <message>
         <source>The fingerprint to change is no longer in the project.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;empreinte à modifier n&apos;est plus dans le projet.</translation>
     </message>
     <message>
         <source>The walk to delete is no longer in the project.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le parcours à supprimer n&apos;est plus dans le projet.</translation>
     </message>
     <message>
         <source>The calibration was not recorded: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;étalonnage n&apos;a pas été enregistré&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>The new plan frame was not recorded (the old one is kept): %1</source>
+        <translation>Le nouveau repère du plan n&apos;a pas été enregistré (l&apos;ancien est conservé)&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>A floor needs a name.</source>
+        <translation>Un étage doit avoir un nom.</translation>
+    </message>
+    <message>
+        <source>There is already a floor called “%1”; choose another name.</source>
+        <translation>Il existe déjà un étage nommé «&#xa0;%1&#xa0;»&#xa0;; choisissez un autre nom.</translation>
+    </message>
+    <message>
+        <source>The floor was not added: %1</source>
+        <translation>L&apos;étage n&apos;a pas été ajouté&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>The floor was not removed: %1</source>
+        <translation>L&apos;étage n&apos;a pas été supprimé&#xa0;: %1</translation>
+    </message>
+    <message>
+        <source>Add floor %1</source>
+        <translation>Ajout de l&apos;étage %1</translation>
+    </message>
+    <message>
+        <source>The floor could not be recorded in the project file.</source>
+        <translation>L&apos;étage n&apos;a pas pu être enregistré dans le fichier de projet.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::ReportModel</name>
     <message>
         <source>No report: %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun rapport&#xa0;: %1.</translation>
     </message>
     <message>
         <source>%1, route %2 (Table XI)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, itinéraire %2 (tableau XI)</translation>
     </message>
     <message>
         <source>%1, room known (Table X)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, pièce connue (tableau X)</translation>
     </message>
     <message>
         <source>%1, room unknown (Table IX)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, pièce inconnue (tableau IX)</translation>
     </message>
     <message>
         <source>%1, room known</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, pièce connue</translation>
     </message>
     <message>
         <source>Build the report first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Générez d&apos;abord le rapport.</translation>
     </message>
     <message>
         <source>Cannot write %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;écrire %1.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::RouteModel</name>
     <message>
         <source>The site has no fingerprints to estimate a route against.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le site n&apos;a aucune empreinte par rapport à laquelle estimer un itinéraire.</translation>
     </message>
     <message>
         <source>The site has no recorded walk. Record or import a route with ground truth first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le site n&apos;a aucun parcours enregistré. Enregistrez ou importez d&apos;abord un itinéraire avec vérité terrain.</translation>
     </message>
     <message>
         <source>No route point could be estimated: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun point d&apos;itinéraire n&apos;a pu être estimé&#xa0;: %1</translation>
     </message>
     <message>
         <source>N/A</source>
-        <translation type="unfinished"></translation>
+        <translation>N/D</translation>
     </message>
     <message>
         <source>room known
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce connue
+%1</translation>
     </message>
     <message>
         <source>global
 %1</source>
-        <translation type="unfinished"></translation>
+        <translation>global
+%1</translation>
     </message>
     <message>
         <source>mean [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>moyenne [m]</translation>
     </message>
     <message>
         <source>median [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>médiane [m]</translation>
     </message>
     <message>
         <source>90th percentile [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>90e centile [m]</translation>
     </message>
     <message>
         <source>min [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>min [m]</translation>
     </message>
     <message>
         <source>max [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>max [m]</translation>
     </message>
     <message>
         <source>&lt; 1 m [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>&lt; 1 m [%]</translation>
     </message>
     <message>
         <source>room [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce [%]</translation>
     </message>
     <message>
         <source>route points</source>
-        <translation type="unfinished"></translation>
+        <translation>points d&apos;itinéraire</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SensorStatisticsModel</name>
     <message>
         <source>Quantity</source>
-        <translation type="unfinished"></translation>
+        <translation>Grandeur</translation>
     </message>
     <message>
         <source>Value</source>
-        <translation type="unfinished"></translation>
+        <translation>Valeur</translation>
     </message>
     <message>
         <source>State</source>
-        <translation type="unfinished"></translation>
+        <translation>État</translation>
     </message>
     <message>
         <source>No sensor</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur</translation>
     </message>
     <message>
         <source>Source</source>
-        <translation type="unfinished"></translation>
+        <translation>Source</translation>
     </message>
     <message>
         <source>Protocol</source>
-        <translation type="unfinished"></translation>
+        <translation>Protocole</translation>
     </message>
     <message>
         <source>Samples</source>
-        <translation type="unfinished"></translation>
+        <translation>Échantillons</translation>
     </message>
     <message>
         <source>Rate (Hz)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fréquence (Hz)</translation>
     </message>
     <message>
         <source>Last sample (s ago)</source>
-        <translation type="unfinished"></translation>
+        <translation>Âge du dernier échantillon (s)</translation>
     </message>
     <message>
         <source>Gaps</source>
-        <translation type="unfinished"></translation>
+        <translation>Lacunes</translation>
     </message>
     <message>
         <source>Dropped (estimated)</source>
-        <translation type="unfinished"></translation>
+        <translation>Perdus (estimation)</translation>
     </message>
     <message>
         <source>Bytes received</source>
-        <translation type="unfinished"></translation>
+        <translation>Octets reçus</translation>
     </message>
     <message>
         <source>Reconnects</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconnexions</translation>
     </message>
     <message>
         <source>Parse errors</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreurs d&apos;analyse</translation>
     </message>
     <message>
         <source>  %1</source>
-        <translation type="unfinished"></translation>
+        <translation>  %1</translation>
     </message>
     <message>
         <source>Start-up lines skipped</source>
-        <translation type="unfinished"></translation>
+        <translation>Lignes de démarrage ignorées</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SiteStatisticsModel</name>
     <message>
         <source>σ %1 [%2]</source>
-        <translation type="unfinished"></translation>
+        <translation>σ %1 [%2]</translation>
     </message>
     <message>
         <source>Standard deviation of %1 over the site&apos;s fingerprints (paper, Tables VII–VIII)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart type de %1 sur les empreintes du site (article, tableaux VII–VIII)</translation>
     </message>
     <message>
         <source>Grid cells holding at least one fingerprint</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules de la grille contenant au moins une empreinte</translation>
     </message>
     <message>
         <source>Surveyed cells times the cell area</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules relevées multipliées par la surface d&apos;une cellule</translation>
     </message>
     <message>
         <source>Sum of the room outlines drawn on the plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Somme des contours de pièces dessinés sur le plan</translation>
     </message>
     <message>
         <source>Fingerprints</source>
-        <translation type="unfinished"></translation>
+        <translation>Empreintes</translation>
     </message>
     <message>
         <source>Surveyed cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellules relevées</translation>
     </message>
     <message>
         <source>Cell size [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Taille de cellule [m]</translation>
     </message>
     <message>
         <source>Surveyed area [m²]</source>
-        <translation type="unfinished"></translation>
+        <translation>Surface relevée [m²]</translation>
     </message>
     <message>
         <source>Room area [m²]</source>
-        <translation type="unfinished"></translation>
+        <translation>Surface des pièces [m²]</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SlamModel</name>
     <message>
         <source>The connected source (%1) delivers magnetometer and IMU samples without odometry.</source>
-        <translation type="unfinished"></translation>
+        <translation>La source connectée (%1) fournit des échantillons de magnétomètre et de centrale inertielle sans odométrie.</translation>
     </message>
     <message>
         <source>No live source is connected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune source en direct n&apos;est connectée.</translation>
     </message>
     <message>
         <source>RatSLAM needs odometry with every reading, and pedestrian dead reckoning needs the whole walk (to pick the heading axis), so live SLAM is not available yet: record the walk, then replay it here with PDR or wheel odometry.</source>
-        <translation type="unfinished"></translation>
+        <translation>RatSLAM nécessite l&apos;odométrie pour chaque mesure, et la navigation à l&apos;estime piétonne a besoin du parcours complet (pour choisir l&apos;axe de cap)&#xa0;: le SLAM en direct n&apos;est donc pas encore disponible. Enregistrez le parcours, puis rejouez-le ici avec la navigation à l&apos;estime piétonne ou l&apos;odométrie des roues.</translation>
     </message>
     <message>
         <source>The input has odometry or readings for only part of its %1 steps.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;entrée n&apos;a d&apos;odométrie ou de mesures que pour une partie de ses %1 pas.</translation>
     </message>
     <message>
         <source>RatSLAM stopped at step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>RatSLAM s&apos;est arrêté au pas %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>Nothing to export: the run has not started.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rien à exporter&#xa0;: l&apos;exécution n&apos;a pas commencé.</translation>
     </message>
     <message>
         <source>Export to %1 failed: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Échec de l&apos;export vers %1&#xa0;: %2</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SourceManager</name>
     <message>
         <source>The stored calibration of %1 cannot be used: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;étalonnage enregistré de %1 ne peut pas être utilisé&#xa0;: %2</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SurveyModel</name>
     <message>
         <source>(%1, %2) m</source>
-        <translation type="unfinished"></translation>
+        <translation>(%1, %2) m</translation>
     </message>
     <message>
         <source>empty</source>
-        <translation type="unfinished"></translation>
+        <translation>vide</translation>
     </message>
     <message>
         <source>capturing</source>
-        <translation type="unfinished"></translation>
+        <translation>en acquisition</translation>
     </message>
     <message>
         <source>done</source>
-        <translation type="unfinished"></translation>
+        <translation>terminée</translation>
     </message>
     <message>
         <source>warned</source>
-        <translation type="unfinished"></translation>
+        <translation>signalée</translation>
     </message>
     <message>
         <source>%1 — %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 — %2</translation>
     </message>
     <message>
         <source>%1 is outside the survey area (no room there, or an obstacle).</source>
-        <translation type="unfinished"></translation>
+        <translation>La cellule %1 est hors de la zone de relevé (aucune pièce à cet endroit, ou un obstacle).</translation>
     </message>
     <message>
         <source>Capturing %1: hold the sensor still.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition de la cellule %1&#xa0;: tenez le capteur immobile.</translation>
     </message>
     <message>
         <source>Capture cancelled; nothing was stored.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition annulée&#xa0;; rien n&apos;a été enregistré.</translation>
     </message>
     <message>
         <source>The capture at %1 could not be stored.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;acquisition de la cellule %1 n&apos;a pas pu être enregistrée.</translation>
     </message>
     <message>
         <source>Captured %1: F = %2 µT, largest sd %3 µT.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cellule %1 acquise&#xa0;: F = %2 µT, plus grand écart type %3 µT.</translation>
     </message>
     <message>
         <source>Unstable capture at %1: the sd of %2 is %3 µT (limit %4 µT). The sensor moved or something interfered; re-capture the cell.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition instable de la cellule %1&#xa0;: l&apos;écart type de %2 est de %3 µT (limite %4 µT). Le capteur a bougé ou quelque chose a perturbé la mesure&#xa0;; réacquérez la cellule.</translation>
     </message>
     <message>
         <source>Capture at %1 abandoned: %2 Nothing was stored; it restarts when the sensor streams again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Acquisition de la cellule %1 abandonnée&#xa0;: %2 Rien n&apos;a été enregistré&#xa0;; elle reprendra lorsque le capteur émettra de nouveau.</translation>
     </message>
     <message>
         <source>The sensor is back: resuming the capture at %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur est de retour&#xa0;: reprise de l&apos;acquisition de la cellule %1.</translation>
     </message>
     <message>
         <source>%1 of %2 cells (%3 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 cellules sur %2 (%3 %)</translation>
     </message>
     <message numerus="yes">
         <source>, %n unstable</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n instable</numerusform>
+            <numerusform>, %n instables</numerusform>
         </translation>
     </message>
     <message>
         <source>Survey complete</source>
-        <translation type="unfinished"></translation>
+        <translation>Relevé terminé</translation>
     </message>
     <message>
         <source> (capture time only)</source>
-        <translation type="unfinished"></translation>
+        <translation> (temps d&apos;acquisition uniquement)</translation>
     </message>
     <message>
         <source>Time left: unknown until two cells are captured</source>
-        <translation type="unfinished"></translation>
+        <translation>Temps restant&#xa0;: inconnu tant que deux cellules n&apos;ont pas été acquises</translation>
     </message>
     <message numerus="yes">
         <source>About %n s left</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Environ %n s restante</numerusform>
+            <numerusform>Environ %n s restantes</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>About %n min left</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Environ %n min restante</numerusform>
+            <numerusform>Environ %n min restantes</numerusform>
         </translation>
     </message>
     <message>
         <source>About %1 h %2 min left</source>
-        <translation type="unfinished"></translation>
+        <translation>Environ %1 h %2 min restantes</translation>
     </message>
 </context>
 <context>
     <name>lodestone::models::SurveyWalkModel</name>
     <message>
         <source>The sensor stopped during the walk: finish it to keep what was recorded, or cancel.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur s&apos;est arrêté pendant le parcours&#xa0;: terminez-le pour conserver ce qui a été enregistré, ou annulez.</translation>
     </message>
     <message>
         <source>Walk cancelled: another site was chosen.</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcours annulé&#xa0;: un autre site a été choisi.</translation>
     </message>
     <message>
         <source>A walk is already being recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un parcours est déjà en cours d&apos;enregistrement.</translation>
     </message>
     <message>
         <source>There is no site to walk in.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a aucun site à parcourir.</translation>
     </message>
     <message>
         <source>No sensor is streaming: connect one on the Sensor page.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun capteur n&apos;émet de flux&#xa0;: connectez-en un sur la page Capteur.</translation>
     </message>
     <message>
         <source>Walk %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Parcours %1</translation>
     </message>
     <message>
         <source>Recording a walk: click the plan where you are each time you pass a landmark.</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement d&apos;un parcours&#xa0;: cliquez sur le plan à l&apos;endroit où vous êtes chaque fois que vous passez un repère.</translation>
     </message>
     <message>
         <source>No sample yet: wait for the sensor.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore d&apos;échantillon&#xa0;: attendez le capteur.</translation>
     </message>
     <message>
         <source>No walk is being recorded.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun parcours n&apos;est en cours d&apos;enregistrement.</translation>
     </message>
     <message>
         <source>The walk needs at least two waypoints to place its samples; it was not stored.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le parcours nécessite au moins deux points de passage pour placer ses échantillons&#xa0;; il n&apos;a pas été enregistré.</translation>
     </message>
     <message numerus="yes">
         <source>Walk stored: %n samples.</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Parcours enregistré&#xa0;: %n échantillon.</numerusform>
+            <numerusform>Parcours enregistré&#xa0;: %n échantillons.</numerusform>
         </translation>
     </message>
     <message>
         <source>This site has no walks to bin.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce site n&apos;a aucun parcours à répartir.</translation>
     </message>
     <message numerus="yes">
         <source>Bin %n walk(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Répartir %n parcours</numerusform>
+            <numerusform>Répartir %n parcours</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Binned %n walk(s): </source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n parcours réparti&#xa0;: </numerusform>
+            <numerusform>%n parcours répartis&#xa0;: </numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>%n new fingerprint(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n nouvelle empreinte</numerusform>
+            <numerusform>%n nouvelles empreintes</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>, %n cell(s) already captured kept</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>, %n cellule déjà acquise conservée</numerusform>
+            <numerusform>, %n cellules déjà acquises conservées</numerusform>
         </translation>
     </message>
 </context>
@@ -3651,701 +3845,701 @@ Not captured yet.</source>
     <name>lodestone::report</name>
     <message>
         <source>Error [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur [m]</translation>
     </message>
     <message>
         <source>Test positions [%]</source>
-        <translation type="unfinished"></translation>
+        <translation>Positions de test [%]</translation>
     </message>
     <message>
         <source>Properties</source>
-        <translation type="unfinished"></translation>
+        <translation>Propriétés</translation>
     </message>
     <message>
         <source>sigma %1 µT, protocol %2, estimate %3, database %4 (%5 fingerprints)</source>
-        <translation type="unfinished"></translation>
+        <translation>sigma %1 µT, protocole %2, estimation %3, base de données %4 (%5 empreintes)</translation>
     </message>
     <message>
         <source>%1, room known</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, pièce connue</translation>
     </message>
     <message>
         <source>Distance along the route [m]</source>
-        <translation type="unfinished"></translation>
+        <translation>Distance le long de l&apos;itinéraire [m]</translation>
     </message>
     <message>
         <source>%1 [µT]</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 [µT]</translation>
     </message>
     <message>
         <source>route</source>
-        <translation type="unfinished"></translation>
+        <translation>itinéraire</translation>
     </message>
     <message>
         <source>fingerprint</source>
-        <translation type="unfinished"></translation>
+        <translation>empreinte</translation>
     </message>
     <message>
         <source>%1, %2: room unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, %2&#xa0;: pièce inconnue</translation>
     </message>
     <message>
         <source>%1: room known</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: pièce connue</translation>
     </message>
     <message>
         <source>Lodestone evaluation report</source>
-        <translation type="unfinished"></translation>
+        <translation>Rapport d&apos;évaluation Lodestone</translation>
     </message>
     <message>
         <source>Project: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Projet&#xa0;: %1</translation>
     </message>
     <message>
         <source>(unnamed)</source>
-        <translation type="unfinished"></translation>
+        <translation>(sans nom)</translation>
     </message>
     <message>
         <source>Algorithm 1 with the Gaussian kernel exp(-(z - z_db)^2 / (2 sigma^2)); sigma %1 µT; feasibility protocol %2 (%3); estimate %4; route points every %5.</source>
-        <translation type="unfinished"></translation>
+        <translation>Algorithme 1 avec le noyau gaussien exp(-(z - z_db)^2 / (2 sigma^2))&#xa0;; sigma %1 µT&#xa0;; protocole de faisabilité %2 (%3)&#xa0;; estimation %4&#xa0;; un point d&apos;itinéraire par %5.</translation>
     </message>
     <message>
         <source>each test fingerprint left out of the database</source>
-        <translation type="unfinished"></translation>
+        <translation>chaque empreinte de test est exclue de la base de données</translation>
     </message>
     <message>
         <source>each test fingerprint kept in the database, as the paper</source>
-        <translation type="unfinished"></translation>
+        <translation>chaque empreinte de test est conservée dans la base de données, comme dans l&apos;article</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>sample</source>
-        <translation type="unfinished"></translation>
+        <translation>échantillon</translation>
     </message>
     <message>
         <source>Site %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Site %1</translation>
     </message>
     <message>
         <source>%1 fingerprints in %2 rooms; H and Z are %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 empreintes dans %2 pièces&#xa0;; H et Z sont %3.</translation>
     </message>
     <message>
         <source>tilt-compensated</source>
-        <translation type="unfinished"></translation>
+        <translation>compensés en inclinaison</translation>
     </message>
     <message>
         <source>in the sensor frame (H&apos;, Z&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>dans le repère du capteur (H&apos;, Z&apos;)</translation>
     </message>
     <message>
         <source>%1: F cell map</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: carte de F par cellules</translation>
     </message>
     <message>
         <source>Figure %1. Heatmap of F [µT], database %2 (%3 fingerprints), slashed cells unsurveyed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figure %1. Carte de chaleur de F [µT], base de données %2 (%3 empreintes), cellules hachurées non relevées.</translation>
     </message>
     <message>
         <source>No Table X for %1: %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas de tableau X pour %1&#xa0;: %2.</translation>
     </message>
     <message>
         <source>Table X</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau X</translation>
     </message>
     <message>
         <source>Table IX</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau IX</translation>
     </message>
     <message>
         <source>room known</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce connue</translation>
     </message>
     <message>
         <source>room unknown</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce inconnue</translation>
     </message>
     <message>
         <source>%1. %2, %3: components F | %4 | %5; %6.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1. %2, %3&#xa0;: composantes F | %4 | %5&#xa0;; %6.</translation>
     </message>
     <message>
         <source>CDF of the error, %1, %2</source>
-        <translation type="unfinished"></translation>
+        <translation>CDF de l&apos;erreur, %1, %2</translation>
     </message>
     <message>
         <source>Figure %1. Cumulative distribution of the error (%2, %3): green F, blue %4, red %5; %6.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figure %1. Distribution cumulée de l&apos;erreur (%2, %3)&#xa0;: vert F, bleu %4, rouge %5&#xa0;; %6.</translation>
     </message>
     <message>
         <source>route %1, sigma %2 µT, estimate %3, points every %4, database %5 (%6 fingerprints)</source>
-        <translation type="unfinished"></translation>
+        <translation>itinéraire %1, sigma %2 µT, estimation %3, un point par %4, base de données %5 (%6 empreintes)</translation>
     </message>
     <message>
         <source>room known, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pièce connue, %1</translation>
     </message>
     <message>
         <source>global, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>global, %1</translation>
     </message>
     <message>
         <source>Global</source>
-        <translation type="unfinished"></translation>
+        <translation>Global</translation>
     </message>
     <message>
         <source>Room known</source>
-        <translation type="unfinished"></translation>
+        <translation>Pièce connue</translation>
     </message>
     <message>
         <source>Table XI. Route estimation, %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tableau XI. Estimation d&apos;itinéraire, %1.</translation>
     </message>
     <message>
         <source>CDF of the route error, %1</source>
-        <translation type="unfinished"></translation>
+        <translation>CDF de l&apos;erreur d&apos;itinéraire, %1</translation>
     </message>
     <message>
         <source>Figure %1. Cumulative distribution of the route error; solid global, dashed room known; %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figure %1. Distribution cumulée de l&apos;erreur d&apos;itinéraire&#xa0;; trait plein global, tirets pièce connue&#xa0;; %2.</translation>
     </message>
     <message>
         <source>Figure %1. True route (blue) and estimated route (green) over the F map, for the component set with the lowest global mean error (named above the maps); left room unknown, right room known; %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figure %1. Itinéraire réel (bleu) et itinéraire estimé (vert) sur la carte de F, pour le jeu de composantes ayant la plus faible erreur moyenne globale (indiqué au-dessus des cartes)&#xa0;; à gauche pièce inconnue, à droite pièce connue&#xa0;; %2.</translation>
     </message>
     <message>
         <source>correlation route vs fingerprint: X&apos; %1, Y&apos; %2, Z&apos; %3, F %4; mean of X&apos;, Y&apos;, Z&apos; %5 (the paper: 0.93); %6 route points within one grid cell of a fingerprint, %7 farther</source>
-        <translation type="unfinished"></translation>
+        <translation>corrélation itinéraire / empreinte&#xa0;: X&apos; %1, Y&apos; %2, Z&apos; %3, F %4&#xa0;; moyenne de X&apos;, Y&apos;, Z&apos; %5 (l&apos;article&#xa0;: 0,93)&#xa0;; %6 points d&apos;itinéraire à moins d&apos;une cellule de grille d&apos;une empreinte, %7 plus éloignés</translation>
     </message>
     <message>
         <source>%1 along %2 and at the same fingerprints</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 le long de %2 et aux mêmes empreintes</translation>
     </message>
     <message>
         <source>Figure %1. %2 along the route and the fingerprint at the same positions; %3; %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>Figure %1. %2 le long de l&apos;itinéraire et l&apos;empreinte aux mêmes positions&#xa0;; %3&#xa0;; %4.</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>writing %1 failed</source>
-        <translation type="unfinished"></translation>
+        <translation>échec de l&apos;écriture de %1</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors</name>
     <message>
         <source>Unknown option &apos;%1&apos; for a %2: source (known: %3).</source>
-        <translation type="unfinished"></translation>
+        <translation>Option «&#xa0;%1&#xa0;» inconnue pour une source %2: (connues&#xa0;: %3).</translation>
     </message>
     <message>
         <source>&apos;%1=%2&apos; must be a number from %3 to %4.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1=%2&#xa0;» doit être un nombre de %3 à %4.</translation>
     </message>
     <message>
         <source>&apos;%1=%2&apos; needs three value indices, like %1=0,1,2.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1=%2&#xa0;» nécessite trois indices de valeur, comme %1=0,1,2.</translation>
     </message>
     <message>
         <source>&apos;%1=%2&apos; is not a UUID.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1=%2&#xa0;» n&apos;est pas un UUID.</translation>
     </message>
     <message>
         <source>&apos;%1&apos; applies only with protocol=shimmer3.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» ne s&apos;applique qu&apos;avec protocol=shimmer3.</translation>
     </message>
     <message>
         <source>&apos;calibration=%1&apos;: use device or datasheet.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;calibration=%1&#xa0;»&#xa0;: utilisez device ou datasheet.</translation>
     </message>
     <message>
         <source>protocol=%1 is a BLE profile; use a ble: source.</source>
-        <translation type="unfinished"></translation>
+        <translation>protocol=%1 est un profil BLE&#xa0;; utilisez une source ble:.</translation>
     </message>
     <message>
         <source>profile=gatt needs the notify characteristic: char=UUID.</source>
-        <translation type="unfinished"></translation>
+        <translation>profile=gatt nécessite la caractéristique de notification&#xa0;: char=UUID.</translation>
     </message>
     <message>
         <source>&apos;type=%1&apos;: use float32, int16, uint16 or int32.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;type=%1&#xa0;»&#xa0;: utilisez float32, int16, uint16 ou int32.</translation>
     </message>
     <message>
         <source>&apos;unit=%1&apos; is not a magnetometer unit (ut, nt, gauss, mg, counts).</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;unit=%1&#xa0;» n&apos;est pas une unité de magnétomètre (ut, nt, gauss, mg, counts).</translation>
     </message>
     <message>
         <source>&apos;accel_unit=%1&apos;: use g or ms2.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;accel_unit=%1&#xa0;»&#xa0;: utilisez g ou ms2.</translation>
     </message>
     <message>
         <source>The Nordic UART Service carries text lines: use a line protocol (motioncal, vectornav, xyz, numeric) or auto.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le service Nordic UART transporte des lignes de texte&#xa0;: utilisez un protocole par lignes (motioncal, vectornav, xyz, numeric) ou auto.</translation>
     </message>
     <message>
         <source>Unknown BLE profile &apos;%1&apos; (thingy52, nus, sciencejournal, gatt).</source>
-        <translation type="unfinished"></translation>
+        <translation>Profil BLE «&#xa0;%1&#xa0;» inconnu (thingy52, nus, sciencejournal, gatt).</translation>
     </message>
     <message>
         <source>&apos;random=%1&apos;: use 1 or 0.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;random=%1&#xa0;»&#xa0;: utilisez 1 ou 0.</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a Bluetooth address (expected AA:BB:CC:DD:EE:FF).</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» n&apos;est pas une adresse Bluetooth (format attendu AA:BB:CC:DD:EE:FF).</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a Bluetooth source.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» n&apos;est pas une source Bluetooth.</translation>
     </message>
     <message>
         <source>Protocol options rejected: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Options de protocole refusées&#xa0;: %1</translation>
     </message>
     <message>
         <source>&apos;%1=%2&apos; is not a number.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1=%2&#xa0;» n&apos;est pas un nombre.</translation>
     </message>
     <message>
         <source>&apos;%1=%2&apos; needs three column numbers from 0 to %3, like %1=0,1,2.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1=%2&#xa0;» nécessite trois numéros de colonne de 0 à %3, comme %1=0,1,2.</translation>
     </message>
     <message>
         <source>Unknown protocol &apos;%1&apos; (motioncal, vectornav, xyz, numeric, shimmer3, or auto).</source>
-        <translation type="unfinished"></translation>
+        <translation>Protocole «&#xa0;%1&#xa0;» inconnu (motioncal, vectornav, xyz, numeric, shimmer3 ou auto).</translation>
     </message>
     <message>
         <source>&apos;%1&apos; applies only with protocol=%2.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» ne s&apos;applique qu&apos;avec protocol=%2.</translation>
     </message>
     <message>
         <source>&apos;counts_per_ut&apos; must be positive.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;counts_per_ut&#xa0;» doit être positif.</translation>
     </message>
     <message>
         <source>&apos;sep=%1&apos;: use auto, comma, semicolon, tab or space.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;sep=%1&#xa0;»&#xa0;: utilisez auto, comma, semicolon, tab ou space.</translation>
     </message>
     <message>
         <source>&apos;lines=%1&apos;: use raw, uni or auto.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;lines=%1&#xa0;»&#xa0;: utilisez raw, uni ou auto.</translation>
     </message>
     <message>
         <source>&apos;checksum=%1&apos;: use required or optional.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;checksum=%1&#xa0;»&#xa0;: utilisez required ou optional.</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a source URI: it needs a scheme (serial:, bt:, ble:, replay:, sim:).</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» n&apos;est pas un URI de source&#xa0;: il faut un schéma (serial:, bt:, ble:, replay:, sim:).</translation>
     </message>
     <message>
         <source>Option &apos;%1&apos; needs the form key=value.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;option «&#xa0;%1&#xa0;» doit avoir la forme clé=valeur.</translation>
     </message>
     <message>
         <source>Option &apos;%1&apos; is given twice.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;option «&#xa0;%1&#xa0;» est indiquée deux fois.</translation>
     </message>
     <message>
         <source>A serial: source needs a device path, like serial:/dev/ttyUSB0.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une source serial: nécessite un chemin de périphérique, comme serial:/dev/ttyUSB0.</translation>
     </message>
     <message>
         <source>&apos;baud=%1&apos; is not a baud rate.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;baud=%1&#xa0;» n&apos;est pas un débit en bauds.</translation>
     </message>
     <message>
         <source>A bt: source needs a device address, like bt:00:11:22:33:44:55.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une source bt: nécessite une adresse d&apos;appareil, comme bt:00:11:22:33:44:55.</translation>
     </message>
     <message>
         <source>A ble: source needs a device address, like ble:C0:11:22:33:44:55.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une source ble: nécessite une adresse d&apos;appareil, comme ble:C0:11:22:33:44:55.</translation>
     </message>
     <message>
         <source>A replay: source needs a file, like replay:walk.csv.</source>
-        <translation type="unfinished"></translation>
+        <translation>Une source replay: nécessite un fichier, comme replay:walk.csv.</translation>
     </message>
     <message>
         <source>&apos;speed&apos; must be 0 (as fast as possible) or positive.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;speed&#xa0;» doit valoir 0 (aussi vite que possible) ou être positif.</translation>
     </message>
     <message>
         <source>The simulator knows one site: use sim:demo.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le simulateur connaît un seul site&#xa0;: utilisez sim:demo.</translation>
     </message>
     <message>
         <source>&apos;rate&apos; must be in (0, 1000] Hz.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;rate&#xa0;» doit être dans ]0, 1000] Hz.</translation>
     </message>
     <message>
         <source>&apos;noise&apos; must not be negative.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;noise&#xa0;» ne doit pas être négatif.</translation>
     </message>
     <message>
         <source>&apos;seed&apos; must be a whole number.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;seed&#xa0;» doit être un nombre entier.</translation>
     </message>
     <message>
         <source>&apos;offset&apos; needs three values in uT, like offset=10,-5,3.</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;offset&#xa0;» nécessite trois valeurs en uT, comme offset=10,-5,3.</translation>
     </message>
     <message>
         <source>Unknown source scheme &apos;%1:&apos; (serial:, bt:, ble:, replay:, sim:).</source>
-        <translation type="unfinished"></translation>
+        <translation>Schéma de source «&#xa0;%1:&#xa0;» inconnu (serial:, bt:, ble:, replay:, sim:).</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::BleSource</name>
     <message>
         <source>No BLE connection to %1 within %2 s. Is it switched on and in range?</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune connexion BLE à %1 en %2 s. Est-il allumé et à portée&#xa0;?</translation>
     </message>
     <message>
         <source>BLE device %1 is not known to this computer. Scan for it first.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil BLE %1 n&apos;est pas connu de cet ordinateur. Recherchez-le d&apos;abord.</translation>
     </message>
     <message>
         <source>No usable Bluetooth adapter (is Bluetooth on?).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun adaptateur Bluetooth utilisable (le Bluetooth est-il activé&#xa0;?).</translation>
     </message>
     <message>
         <source>Could not connect to %1 (out of range, switched off, connected to another host, or Bluetooth is off).</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de se connecter à %1 (hors de portée, éteint, connecté à un autre hôte, ou Bluetooth désactivé).</translation>
     </message>
     <message>
         <source>%1 closed the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a fermé la connexion.</translation>
     </message>
     <message>
         <source>%1 refused access (pairing needed?).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a refusé l&apos;accès (appairage nécessaire&#xa0;?).</translation>
     </message>
     <message>
         <source>Lodestone is not allowed to use Bluetooth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lodestone n&apos;est pas autorisé à utiliser le Bluetooth.</translation>
     </message>
     <message>
         <source>The BLE connection to %1 failed.</source>
-        <translation type="unfinished"></translation>
+        <translation>La connexion BLE à %1 a échoué.</translation>
     </message>
     <message>
         <source>(Detail: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>(Détail&#xa0;: %1)</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a Bluetooth address (expected AA:BB:CC:DD:EE:FF).</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» n&apos;est pas une adresse Bluetooth (format attendu AA:BB:CC:DD:EE:FF).</translation>
     </message>
     <message>
         <source>%1 has no service %2. Is it the right device and profile?</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 n&apos;a pas de service %2. Est-ce le bon appareil et le bon profil&#xa0;?</translation>
     </message>
     <message>
         <source>No service of %1 has the characteristic %2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun service de %1 n&apos;a la caractéristique %2.</translation>
     </message>
     <message>
         <source>The service %1 of %2 has no characteristic %3.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le service %1 de %2 n&apos;a pas de caractéristique %3.</translation>
     </message>
     <message>
         <source>The characteristic %1 of %2 cannot notify.</source>
-        <translation type="unfinished"></translation>
+        <translation>La caractéristique %1 de %2 ne peut pas émettre de notifications.</translation>
     </message>
     <message>
         <source>%1 has no writable motion configuration; its raw-data rate is left as it is.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 n&apos;a pas de configuration de mouvement modifiable&#xa0;; sa fréquence de données brutes reste inchangée.</translation>
     </message>
     <message>
         <source>Enabling notifications on %1 reported an error; waiting for data anyway.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;activation des notifications sur %1 a signalé une erreur&#xa0;; attente des données malgré tout.</translation>
     </message>
     <message>
         <source>Writing to %1 failed.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;écriture vers %1 a échoué.</translation>
     </message>
     <message>
         <source>Service discovery on %1 failed.</source>
-        <translation type="unfinished"></translation>
+        <translation>La découverte des services de %1 a échoué.</translation>
     </message>
     <message>
         <source>%1 disconnected during service discovery.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s&apos;est déconnecté pendant la découverte des services.</translation>
     </message>
     <message>
         <source>Lost the BLE connection to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion BLE à %1 perdue.</translation>
     </message>
     <message numerus="yes">
         <source>Gave up after %n reconnection attempt(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Abandon après %n tentative de reconnexion.</numerusform>
+            <numerusform>Abandon après %n tentatives de reconnexion.</numerusform>
         </translation>
     </message>
     <message>
         <source>Reconnecting in %1 s (attempt %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconnexion dans %1 s (tentative %2).</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::BluetoothClassicSource</name>
     <message>
         <source>Bluetooth device %1 is not known to this computer. Pair it first (`bluetoothctl pair %1`) or scan for it.</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;appareil Bluetooth %1 n&apos;est pas connu de cet ordinateur. Appairez-le d&apos;abord (`bluetoothctl pair %1`) ou recherchez-le.</translation>
     </message>
     <message>
         <source>%1 offers no serial port (SPP) service.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ne propose aucun service de port série (SPP).</translation>
     </message>
     <message>
         <source>%1 closed the connection.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a fermé la connexion.</translation>
     </message>
     <message>
         <source>The Bluetooth link to %1 failed (out of range or switched off?).</source>
-        <translation type="unfinished"></translation>
+        <translation>La liaison Bluetooth avec %1 a échoué (hors de portée ou éteint&#xa0;?).</translation>
     </message>
     <message>
         <source>Lodestone is not allowed to use Bluetooth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lodestone n&apos;est pas autorisé à utiliser le Bluetooth.</translation>
     </message>
     <message>
         <source>This system does not support RFCOMM connections.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ce système ne prend pas en charge les connexions RFCOMM.</translation>
     </message>
     <message>
         <source>Could not connect to %1 over Bluetooth.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de se connecter à %1 en Bluetooth.</translation>
     </message>
     <message>
         <source>(Detail: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>(Détail&#xa0;: %1)</translation>
     </message>
     <message>
         <source>stop streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêt du flux</translation>
     </message>
     <message>
         <source>inquiry</source>
-        <translation type="unfinished"></translation>
+        <translation>interrogation</translation>
     </message>
     <message>
         <source>set sensors</source>
-        <translation type="unfinished"></translation>
+        <translation>choix des capteurs</translation>
     </message>
     <message>
         <source>set sampling rate</source>
-        <translation type="unfinished"></translation>
+        <translation>réglage de la fréquence d&apos;échantillonnage</translation>
     </message>
     <message>
         <source>calibration read-out</source>
-        <translation type="unfinished"></translation>
+        <translation>lecture de l&apos;étalonnage</translation>
     </message>
     <message>
         <source>start streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>démarrage du flux</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a Bluetooth address (expected AA:BB:CC:DD:EE:FF).</source>
-        <translation type="unfinished"></translation>
+        <translation>«&#xa0;%1&#xa0;» n&apos;est pas une adresse Bluetooth (format attendu AA:BB:CC:DD:EE:FF).</translation>
     </message>
     <message>
         <source>%1 did not answer the Shimmer3 &quot;%2&quot; command within %3 s. Is it a Shimmer3 with BtStream firmware (protocol=shimmer3)?</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 n&apos;a pas répondu à la commande Shimmer3 «&#xa0;%2&#xa0;» en %3 s. Est-ce un Shimmer3 avec le micrologiciel BtStream (protocol=shimmer3)&#xa0;?</translation>
     </message>
     <message>
         <source>No connection to %1 within %2 s. Is it switched on, in range and paired?</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune connexion à %1 en %2 s. Est-il allumé, à portée et appairé&#xa0;?</translation>
     </message>
     <message>
         <source>Lost the Bluetooth connection to %1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion Bluetooth à %1 perdue.</translation>
     </message>
     <message numerus="yes">
         <source>Gave up after %n reconnection attempt(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Abandon après %n tentative de reconnexion.</numerusform>
+            <numerusform>Abandon après %n tentatives de reconnexion.</numerusform>
         </translation>
     </message>
     <message>
         <source>Reconnecting in %1 s (attempt %2).</source>
-        <translation type="unfinished"></translation>
+        <translation>Reconnexion dans %1 s (tentative %2).</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::BluetoothScanner</name>
     <message>
         <source>Bluetooth is off. Turn it on (system settings, or `bluetoothctl power on`) and scan again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le Bluetooth est désactivé. Activez-le (paramètres du système, ou `bluetoothctl power on`) et relancez la recherche.</translation>
     </message>
     <message>
         <source>No Bluetooth adapter found. Plug one in, or check that it is not blocked (`rfkill list`).</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun adaptateur Bluetooth trouvé. Branchez-en un ou vérifiez qu&apos;il n&apos;est pas bloqué (`rfkill list`).</translation>
     </message>
     <message>
         <source>Cannot talk to the Bluetooth service. Check that bluetoothd is running (`systemctl status bluetooth`).</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible de communiquer avec le service Bluetooth. Vérifiez que bluetoothd est en cours d&apos;exécution (`systemctl status bluetooth`).</translation>
     </message>
     <message>
         <source>Lodestone is not allowed to use Bluetooth. Grant the Bluetooth permission and scan again.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lodestone n&apos;est pas autorisé à utiliser le Bluetooth. Accordez l&apos;autorisation Bluetooth et relancez la recherche.</translation>
     </message>
     <message>
         <source>Bluetooth scanning needs the location service, which is off.</source>
-        <translation type="unfinished"></translation>
+        <translation>La recherche Bluetooth nécessite le service de localisation, qui est désactivé.</translation>
     </message>
     <message>
         <source>Bluetooth discovery is not supported on this system.</source>
-        <translation type="unfinished"></translation>
+        <translation>La découverte Bluetooth n&apos;est pas prise en charge sur ce système.</translation>
     </message>
     <message>
         <source>Bluetooth discovery failed.</source>
-        <translation type="unfinished"></translation>
+        <translation>La découverte Bluetooth a échoué.</translation>
     </message>
     <message>
         <source>(Detail: %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>(Détail&#xa0;: %1)</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::ParsedStreamSource</name>
     <message>
         <source>No known sensor protocol in the first %1 bytes (%2). Check the baud rate, or choose the protocol by hand.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun protocole de capteur connu dans les %1 premiers octets (%2). Vérifiez le débit en bauds ou choisissez le protocole manuellement.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::RawLogRecorder</name>
     <message>
         <source>There is no source to record.</source>
-        <translation type="unfinished"></translation>
+        <translation>Il n&apos;y a aucune source à enregistrer.</translation>
     </message>
     <message>
         <source>Cannot write %1: the folder %2 does not exist or is not writable.</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;écrire %1&#xa0;: le dossier %2 n&apos;existe pas ou n&apos;est pas accessible en écriture.</translation>
     </message>
     <message>
         <source>Recording stopped: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrement arrêté&#xa0;: %1</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::ReplaySource</name>
     <message numerus="yes">
         <source>%n bad line(s) skipped; the first, line %1: %2</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n ligne invalide ignorée&#xa0;; la première, ligne %1&#xa0;: %2</numerusform>
+            <numerusform>%n lignes invalides ignorées&#xa0;; la première, ligne %1&#xa0;: %2</numerusform>
         </translation>
     </message>
     <message>
         <source>the unfinished last line was dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>la dernière ligne, incomplète, a été supprimée</translation>
     </message>
     <message>
         <source>%1 holds no samples to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ne contient aucun échantillon à rejouer.</translation>
     </message>
     <message>
         <source>The walk &quot;%1&quot; has no samples to replay.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le parcours «&#xa0;%1&#xa0;» n&apos;a aucun échantillon à rejouer.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::SampleSource</name>
     <message>
         <source>Disconnected</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecté</translation>
     </message>
     <message>
         <source>Connecting</source>
-        <translation type="unfinished"></translation>
+        <translation>Connexion</translation>
     </message>
     <message>
         <source>Streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>Flux actif</translation>
     </message>
     <message>
         <source>Error</source>
-        <translation type="unfinished"></translation>
+        <translation>Erreur</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::SerialSource</name>
     <message>
         <source> (SN %1)</source>
-        <translation type="unfinished"></translation>
+        <translation> (n° de série %1)</translation>
     </message>
     <message>
         <source>%1 does not accept %2 baud: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 n&apos;accepte pas %2 bauds&#xa0;: %3</translation>
     </message>
     <message>
         <source>cannot set %1 baud 8N1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible de régler %1 bauds 8N1&#xa0;: %2</translation>
     </message>
     <message>
         <source>Cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir %1&#xa0;: %2</translation>
     </message>
     <message>
         <source>the device stopped answering reads</source>
-        <translation type="unfinished"></translation>
+        <translation>le périphérique ne répond plus aux lectures</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1&#xa0;: %2</translation>
     </message>
     <message>
         <source>%1 disconnected: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 déconnecté&#xa0;: %2</translation>
     </message>
     <message>
         <source>%1 disconnected (%2); reconnecting.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 déconnecté (%2)&#xa0;; reconnexion.</translation>
     </message>
 </context>
 <context>
     <name>lodestone::sensors::SimulatedSource</name>
     <message>
         <source>The simulated sensor needs a positive sample rate.</source>
-        <translation type="unfinished"></translation>
+        <translation>Le capteur simulé nécessite une fréquence d&apos;échantillonnage positive.</translation>
     </message>
     <message>
         <source>A simulated path needs at least one point and a positive speed.</source>
-        <translation type="unfinished"></translation>
+        <translation>Un trajet simulé nécessite au moins un point et une vitesse positive.</translation>
     </message>
 </context>
 <context>
     <name>main</name>
     <message>
         <source>Geomagnetic indoor surveying and localization</source>
-        <translation type="unfinished"></translation>
+        <translation>Relevé géomagnétique en intérieur et localisation</translation>
     </message>
     <message>
         <source>Interface language: en, nl, fr or de (default: the system&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Langue de l&apos;interface&#xa0;: en, nl, fr ou de (par défaut&#xa0;: celle du système)</translation>
     </message>
     <message>
         <source>Project file to open (default: the demo site)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de projet à ouvrir (par défaut&#xa0;: le site de démonstration)</translation>
     </message>
     <message>
         <source>Cannot open project</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;ouvrir le projet</translation>
     </message>
     <message>
         <source>Showing the built-in demo site instead.</source>
-        <translation type="unfinished"></translation>
+        <translation>Affichage du site de démonstration intégré à la place.</translation>
     </message>
 </context>
 </TS>

@@ -8,7 +8,8 @@ function(lodestone_app_test name)
   target_link_libraries(${name} PRIVATE lodestone_gui Qt6::Test lodestone_flags)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/models)  # demo_fixture.h
   target_compile_definitions(${name} PRIVATE LODESTONE_SCREENSHOT_DIR="${CMAKE_BINARY_DIR}/screenshots"
-                             LODESTONE_DATASETS="${LODESTONE_DATASETS}")
+                             LODESTONE_DATASETS="${LODESTONE_DATASETS}"
+                             LODESTONE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" LABELS Widget TIMEOUT 120)
 endfunction()
@@ -21,3 +22,4 @@ lodestone_app_test(test_survey_page)          # issue 5: three captures by click
 lodestone_app_test(test_localize_page)        # issue 7: simulator, active sensor and replayed walk localized live
 lodestone_app_test(test_routes_report_pages)  # issue 7: Table XI, routes over the plan, Figure 15, the report
 lodestone_app_test(test_slam_page)            # issue 6: the demo robot and a replayed Kok-Solin walk
+lodestone_app_test(test_translations_gui)     # issue 8: every page in Dutch, numbers in the Dutch locale
