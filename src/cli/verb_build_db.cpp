@@ -15,6 +15,10 @@ namespace {
 int run(const Args& args) {
   const auto out = args.get("output");
   if (!out) throw UsageError("-o PROJECT is required");
+  // A project is survey data: never replaced by accident (the same rule as import), least of all
+  // when -o names one of the inputs.
+  if (std::filesystem::exists(*out) && !args.flag("force"))
+    throw std::runtime_error(*out + " exists: use --force to replace it, or choose another -o");
   BinningParams bp;
   bp.cell_m = args.number("cell", 1.0);
   bp.min_samples = static_cast<int>(args.number("min-samples", 1));
@@ -60,7 +64,8 @@ Verb build_db_verb() {
                {"min-samples", "N", "drop cells with fewer samples (default 1)"},
                {"columns", "MAP", "column map for walk CSVs"},
                {"site", "NAME", "name of the new site"},
-               {"keep-walks", "", "store the walks in the project too"}};
+               {"keep-walks", "", "store the walks in the project too"},
+               {"force", "", "replace an existing project file"}};
   s.min_positionals = 1;
   s.max_positionals = -1;
   return {s, run, 40};

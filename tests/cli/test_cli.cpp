@@ -150,6 +150,20 @@ TEST(Cli, BuildDbFromRealWalkAndLocalize) {
   EXPECT_LT(number(lodestone::parse_json(r.out, "l"), "mean_m"), 0.8);
 }
 
+TEST(Cli, BuildDbNeverOverwritesAProjectUnlessForced) {
+  const std::string eight = std::string(LODESTONE_DATASETS) + "/kok-solin-1d-magslam/eight.csv";
+  const fs::path db = work_dir() / "kept.lodestone";
+  std::ofstream(db) << "an existing survey";
+  const CliRun refused = cli("build-db " + eight + " --cell 0.25 -o " + db.string());
+  EXPECT_EQ(refused.exit_code, 1);
+  EXPECT_NE(refused.out.find("--force"), std::string::npos) << refused.out;
+  std::ifstream in(db);
+  EXPECT_EQ(std::string((std::istreambuf_iterator<char>(in)), {}), "an existing survey");
+  const CliRun forced = cli("build-db " + eight + " --cell 0.25 --force -o " + db.string());
+  EXPECT_EQ(forced.exit_code, 0) << forced.out;
+  EXPECT_GT(fs::file_size(db), 1000u);
+}
+
 TEST(Cli, ImportIlcFloor) {
   const fs::path out = work_dir() / "ilc.lodestone";
   const CliRun r = cli("import ilc " + std::string(LODESTONE_DATASETS) + "/ilc20-site2-F8 -o " + out.string() + " --force");
