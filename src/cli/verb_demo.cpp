@@ -4,6 +4,8 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cli_tables.h"
 #include "heatmap_png.h"
@@ -29,6 +31,7 @@ int run(const Args& args) {
   std::ostringstream text;
   JsonWriter json(2);
   json.begin_object().key("project").value(project_path.string()).key("sites").begin_array();
+  std::vector<std::string> written;  // the heatmaps, one per site, for the final line
   for (const SiteData& sd : project.sites) {
     const FingerprintDb db(sd.fingerprints, sd.site);
     json.begin_object().key("site").value(sd.site.name).key("fingerprints").value(db.size());
@@ -55,6 +58,7 @@ int run(const Args& args) {
     json.end_object();
     const fs::path png = dir / (sd.site.name == "House" ? "heatmap-F.png" : "heatmap-F-" + sd.site.name + ".png");
     write_heatmap_image(sd, HeatmapOptions{}, png.string());
+    written.push_back(png.string());
   }
   json.end_array().end_object();
   std::cout << text.str();
@@ -64,8 +68,9 @@ int run(const Args& args) {
            << "` (synthetic house, seed " << o.seed << ").\n\n```\n" << text.str() << "```\n\n![F](heatmap-F.png)\n";
     std::ofstream(dir / "evaluation.json") << json.str() << "\n";
   }
-  std::cout << "wrote " << project_path.string() << ", " << (dir / "heatmap-F.png").string() << ", "
-            << (dir / "report.md").string() << " and " << (dir / "evaluation.json").string() << "\n";
+  std::cout << "wrote " << project_path.string();
+  for (const std::string& f : written) std::cout << ", " << f;
+  std::cout << ", " << (dir / "report.md").string() << " and " << (dir / "evaluation.json").string() << "\n";
   return 0;
 }
 
