@@ -1,6 +1,6 @@
 // Starts the GUI in Dutch, as a surveyor with a Dutch desktop would (app/language: embedded .qm,
 // default locale), and checks every page: each visible text (labels, buttons, group titles, tabs,
-// combo-box items, placeholders, table headers and cells, chart and axis titles, menus) must differ
+// combo-box items, placeholders, tooltips, table headers and cells, chart and axis titles, menus) must differ
 // from the same text of the English GUI built beside it, unless it is data (site and room names,
 // numbers, units, component symbols, product names) or a term the Dutch translation itself writes
 // the same way. Numbers must follow the Dutch locale (decimal comma).
@@ -86,6 +86,7 @@ void collect(QList<Shown>& out, const QString& name, QWidget* page) {
     } else if (auto* e = qobject_cast<QLineEdit*>(w)) add(out, where + QStringLiteral(" placeholder"), e->placeholderText());
     else if (auto* v = qobject_cast<QAbstractItemView*>(w)) addView(out, where, v);
     else if (auto* cv = qobject_cast<QChartView*>(w)) addChart(out, where, cv->chart());
+    add(out, where + QStringLiteral(" tooltip"), w->toolTip());
     if (auto* g = qobject_cast<QGroupBox*>(w)) add(out, where + QStringLiteral(" title"), g->title());
     if (auto* t = qobject_cast<QTabWidget*>(w))
       for (int i = 0; i < t->count(); ++i) add(out, where + QStringLiteral(" tab"), t->tabText(i));
