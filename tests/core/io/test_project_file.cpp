@@ -2,14 +2,13 @@
 // kind of bad file (missing, garbage, empty, truncated, foreign SQLite, newer schema).
 #include <gtest/gtest.h>
 
-#include <sqlite3.h>
-
 #include <cmath>
 #include <limits>
 #include <set>
 
 #include "io/project_file.h"
 #include "io_test_util.h"
+#include "raw_sqlite.h"
 
 namespace lodestone {
 namespace {
@@ -17,6 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::expect_io_error;
 using test::TempDir;
+using test::raw_count;
+using test::raw_sql;
 
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 
@@ -202,32 +203,6 @@ void expect_same_project(const Project& a, const Project& b) {
     EXPECT_EQ(ca.date, cb.date);
     EXPECT_EQ(ca.sample_count, cb.sample_count);
   }
-}
-
-// Runs SQL on a file with the raw SQLite API (to fabricate foreign or future files).
-void raw_sql(const fs::path& file, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
-  const std::string msg = err ? err : "";
-  sqlite3_free(err);
-  sqlite3_close(db);
-  ASSERT_EQ(rc, SQLITE_OK) << msg;
-}
-
-// The single integer a query returns.
-std::int64_t raw_count(const fs::path& file, const std::string& sql) {
-  sqlite3* db = nullptr;
-  sqlite3_stmt* st = nullptr;
-  std::int64_t n = -1;
-  if (sqlite3_open(file.string().c_str(), &db) == SQLITE_OK &&
-      sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) == SQLITE_OK && sqlite3_step(st) == SQLITE_ROW) {
-    n = sqlite3_column_int64(st, 0);
-  }
-  sqlite3_finalize(st);
-  sqlite3_close(db);
-  return n;
 }
 
 TEST(ProjectFile, RoundTripsEveryField) {

@@ -4,10 +4,9 @@
 // so a failure half-way (injected by an SQLite trigger) leaves the old frame entirely.
 #include <gtest/gtest.h>
 
-#include <sqlite3.h>
-
 #include "io/project_file.h"
 #include "io_test_util.h"
+#include "raw_sqlite.h"
 #include "survey/plan_scale.h"
 
 namespace lodestone {
@@ -16,32 +15,8 @@ namespace {
 namespace fs = std::filesystem;
 using test::expect_io_error;
 using test::TempDir;
-
-void raw_sql(const fs::path& file, const std::string& sql) {
-  sqlite3* db = nullptr;
-  ASSERT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-  char* err = nullptr;
-  const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &err);
-  const std::string msg = err ? err : "";
-  sqlite3_free(err);
-  sqlite3_close(db);
-  ASSERT_EQ(rc, SQLITE_OK) << msg;
-}
-
-std::string raw_text(const fs::path& file, const std::string& sql) {
-  sqlite3* db = nullptr;
-  EXPECT_EQ(sqlite3_open(file.string().c_str(), &db), SQLITE_OK);
-  sqlite3_stmt* st = nullptr;
-  EXPECT_EQ(sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr), SQLITE_OK) << sql;
-  std::string out = "<no row>";
-  if (sqlite3_step(st) == SQLITE_ROW) {
-    const unsigned char* t = sqlite3_column_text(st, 0);
-    out = t ? reinterpret_cast<const char*>(t) : "<null>";
-  }
-  sqlite3_finalize(st);
-  sqlite3_close(db);
-  return out;
-}
+using test::raw_sql;
+using test::raw_text;
 
 std::string meta(const fs::path& file, const std::string& key) {
   return raw_text(file, "SELECT value FROM meta WHERE key = '" + key + "'");
