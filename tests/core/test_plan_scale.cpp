@@ -33,6 +33,23 @@ Fingerprint fp_at(double x, double y, double f) {
   return fp;
 }
 
+// A scaled site holding one of every positioned thing a re-frame must move: a fingerprint at
+// (2, 3) m, which is plan pixel (100 + 2/0.02, 900 - 3/0.02) = (200, 750), a room, an obstacle,
+// a walk's waypoints and poses, and the grid origin.
+SiteData site_with_every_kind_of_point() {
+  SiteData sd;
+  sd.site.plan = plan_0_02();
+  sd.fingerprints.push_back(fp_at(2, 3, 50));
+  sd.site.rooms.push_back({"Hall", {{0, 0}, {4, 0}, {4, 2}, {0, 2}}});
+  sd.site.obstacles.push_back({{1, 1}, {2, 1}, {2, 2}});
+  Walk w;
+  w.waypoints = {{0.0, {2, 3}}, {1.0, {4, 2}}};
+  w.poses = {{-2, 1}};
+  sd.walks.push_back(w);
+  sd.site.grid_origin = {0.5, -0.5};
+  return sd;
+}
+
 }  // namespace
 
 TEST(PlanScale, TwoPointScaleKnownAnswer) {
@@ -67,17 +84,7 @@ TEST(PlanScale, BadReferencesAreRejected) {
 }
 
 TEST(PlanScale, RescaleKeepsPointsOnTheirPlanPixels) {
-  SiteData sd;
-  sd.site.plan = plan_0_02();
-  // (2, 3) m is plan pixel (100 + 2/0.02, 900 - 3/0.02) = (200, 750).
-  sd.fingerprints.push_back(fp_at(2, 3, 50));
-  sd.site.rooms.push_back({"Hall", {{0, 0}, {4, 0}, {4, 2}, {0, 2}}});
-  sd.site.obstacles.push_back({{1, 1}, {2, 1}, {2, 2}});
-  Walk w;
-  w.waypoints = {{0.0, {2, 3}}, {1.0, {4, 2}}};
-  w.poses = {{-2, 1}};
-  sd.walks.push_back(w);
-  sd.site.grid_origin = {0.5, -0.5};
+  SiteData sd = site_with_every_kind_of_point();
   sd.site.grid_cell_m = 1.0;
 
   reframe_site(sd, with_scale(sd.site.plan, 0.025));  // the plan was 25 % bigger than thought
@@ -177,16 +184,7 @@ TEST(PlanAxis, AxisClickGivesTheRotation) {
 }
 
 TEST(PlanAxis, RotatingKeepsEveryPointOnItsPlanPixel) {
-  SiteData sd;
-  sd.site.plan = plan_0_02();
-  sd.fingerprints.push_back(fp_at(2, 3, 50));
-  sd.site.rooms.push_back({"Hall", {{0, 0}, {4, 0}, {4, 2}, {0, 2}}});
-  sd.site.obstacles.push_back({{1, 1}, {2, 1}, {2, 2}});
-  Walk w;
-  w.waypoints = {{0.0, {2, 3}}, {1.0, {4, 2}}};
-  w.poses = {{-2, 1}};
-  sd.walks.push_back(w);
-  sd.site.grid_origin = {0.5, -0.5};
+  SiteData sd = site_with_every_kind_of_point();
   const SiteData before = sd;
   const auto pixel = [](const FloorPlan& p, const Point2& q) {
     double u = 0, v = 0;
