@@ -201,8 +201,7 @@ void CalibrationPage::refreshReview() {
       tr("<b>Model:</b> %1 (%2 samples)<br><i>%3</i><br>")
           .arg(QString::fromUtf8(lodestone::model_key(c.model).data()))
           .arg(r->samples)
-          .arg((r->reason_message.key[0] ? models::translated(r->reason_message) : QString::fromStdString(r->reason))
-                   .toHtmlEscaped());
+          .arg(models::translated(r->reason_message).toHtmlEscaped());  // every calibrate() path sets it
   text += tr("<b>Offset (\u00b5T):</b> x' %1, y' %2, z' %3<br>").arg(comp(0), comp(1), comp(2));
   text += tr("<b>Field:</b> %1 \u00b5T<br>").arg(num(c.field_ut));
   text += tr("<b>Soft-iron matrix:</b><br><tt>");
