@@ -80,47 +80,53 @@ Raster cell_raster(const std::vector<Fingerprint>& fps, const Site& site, Compon
   return r;
 }
 
+IdwInterpolator::IdwInterpolator(const std::vector<Fingerprint>& fps, Component c, double power, double radius_m)
+    : radius_(radius_m), power_(power) {
+  if (!(radius_m > 0.0)) throw std::invalid_argument("the interpolation radius must be positive");
+  for (const auto& fp : fps)
+    if (std::isfinite(value(fp.mean, c))) {
+      pts_.push_back(fp.position);
+      vals_.push_back(value(fp.mean, c));
+      buckets_[key(fp.position.x, fp.position.y)].push_back(pts_.size() - 1);
+    }
+}
+
+long long IdwInterpolator::key(double x, double y) const {
+  return (static_cast<long long>(std::floor(x / radius_)) << 32) ^
+         (static_cast<long long>(std::floor(y / radius_)) & 0xffffffffLL);
+}
+
+double IdwInterpolator::value_at(const Point2& p) const {
+  // Buckets on a grid of the radius, so each point looks at 9 buckets only.
+  const double r2 = radius_ * radius_;
+  double sw = 0, sv = 0;
+  for (int dx = -1; dx <= 1; ++dx)
+    for (int dy = -1; dy <= 1; ++dy) {
+      auto it = buckets_.find(key(p.x + dx * radius_, p.y + dy * radius_));
+      if (it == buckets_.end()) continue;
+      for (size_t i : it->second) {
+        const double ddx = pts_[i].x - p.x, ddy = pts_[i].y - p.y;
+        const double d2 = ddx * ddx + ddy * ddy;
+        if (d2 > r2) continue;
+        if (d2 < 1e-12) return vals_[i];
+        const double w = 1.0 / std::pow(d2, power_ / 2.0);
+        sw += w;
+        sv += w * vals_[i];
+      }
+    }
+  return sw > 0 ? sv / sw : std::numeric_limits<double>::quiet_NaN();
+}
+
 Raster idw_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,
                   const RasterParams& params) {
   Raster r = empty_raster(fps, site, params);
-  const double radius = params.idw_radius_m;
-  if (!(radius > 0.0)) throw std::invalid_argument("the interpolation radius must be positive");
-  // Bucket the fingerprints on a grid of the radius so each pixel looks at 9 buckets only.
-  auto key = [radius](double x, double y) {
-    return (static_cast<long long>(std::floor(x / radius)) << 32) ^
-           (static_cast<long long>(std::floor(y / radius)) & 0xffffffffLL);
-  };
-  std::unordered_map<long long, std::vector<size_t>> buckets;
-  for (size_t i = 0; i < fps.size(); ++i)
-    if (std::isfinite(value(fps[i].mean, c))) buckets[key(fps[i].position.x, fps[i].position.y)].push_back(i);
-  const double r2 = radius * radius;
+  const IdwInterpolator idw(fps, c, params.idw_power, params.idw_radius_m);
   for (int row = 0; row < r.height; ++row)
     for (int col = 0; col < r.width; ++col) {
       const Point2 p = r.centre(col, row);
       if (masked_out(site, params, p)) continue;
-      double sw = 0, sv = 0;
-      bool exact = false;
-      for (int dx = -1; dx <= 1 && !exact; ++dx)
-        for (int dy = -1; dy <= 1 && !exact; ++dy) {
-          auto it = buckets.find(key(p.x + dx * radius, p.y + dy * radius));
-          if (it == buckets.end()) continue;
-          for (size_t i : it->second) {
-            const double ddx = fps[i].position.x - p.x, ddy = fps[i].position.y - p.y;
-            const double d2 = ddx * ddx + ddy * ddy;
-            if (d2 > r2) continue;
-            const double v = value(fps[i].mean, c);
-            if (d2 < 1e-12) {
-              sv = v;
-              sw = 1;
-              exact = true;
-              break;
-            }
-            const double w = 1.0 / std::pow(d2, params.idw_power / 2.0);
-            sw += w;
-            sv += w * v;
-          }
-        }
-      if (sw > 0) r.values[static_cast<size_t>(row) * r.width + col] = static_cast<float>(sv / sw);
+      const double v = idw.value_at(p);
+      if (std::isfinite(v)) r.values[static_cast<size_t>(row) * r.width + col] = static_cast<float>(v);
     }
   return r;
 }

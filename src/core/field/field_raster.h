@@ -3,6 +3,7 @@
 // the surveyed area. Values are uT; NaN marks "no data" (drawn transparent or slashed).
 #pragma once
 
+#include <unordered_map>
 #include <vector>
 
 #include "fingerprint/fingerprint.h"
@@ -34,6 +35,20 @@ struct RasterParams {
 // centred on it) contains it.
 Raster cell_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,
                    const RasterParams& params);
+// Inverse-distance weighting at single points: NaN beyond radius_m of every fingerprint.
+class IdwInterpolator {
+ public:
+  IdwInterpolator(const std::vector<Fingerprint>& fps, Component c, double power, double radius_m);
+  double value_at(const Point2& p) const;
+
+ private:
+  long long key(double x, double y) const;
+  double radius_, power_;
+  std::vector<Point2> pts_;
+  std::vector<double> vals_;
+  std::unordered_map<long long, std::vector<size_t>> buckets_;
+};
+
 // Inverse-distance-weighted interpolation, masked (never extrapolated past idw_radius_m).
 Raster idw_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,
                   const RasterParams& params);
