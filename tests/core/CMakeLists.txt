@@ -13,6 +13,7 @@ add_subdirectory(calibration)
 add_subdirectory(protocols)
 add_subdirectory(survey)
 add_subdirectory(diagnostics)
+add_subdirectory(gpmap)
 
 # The layer rule: a Qt include inside src/core must fail to compile. The probe is a target that is
 # never built by default; the test builds it and expects the build to fail.

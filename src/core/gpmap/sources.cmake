@@ -1,0 +1,8 @@
+# Sources of core/gpmap: Gaussian-process field maps (model, exact GP, fit, tiled reduced-rank map).
+target_sources(lodestone_core PRIVATE
+  gpmap/gp_model.cpp
+  gpmap/gp_observations.cpp
+  gpmap/gp_exact.cpp
+  gpmap/gp_fit.cpp
+  gpmap/gp_map.cpp
+)
