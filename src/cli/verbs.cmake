@@ -7,6 +7,7 @@ target_sources(lodestone-cli PRIVATE
   verb_evaluate.cpp
   verb_localize.cpp
   verb_heatmap.cpp
+  verb_map_test.cpp
 )
 target_sources(lodestone-cli PRIVATE verb_calibrate.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam.cpp)
