@@ -4,6 +4,7 @@
 // those in a grid cell the database occupies.
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>

@@ -2,6 +2,7 @@
 // each walk by time, every reading of the second half that lies in a 0.25 m cell the first half
 // occupies, F. The bounds are what a wrong kernel, noise model or calibration would miss.
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <string>
 
