@@ -84,6 +84,15 @@ double Args::number(const std::string& name, double fallback) const {
   return d;
 }
 
+std::optional<std::pair<double, double>> number_pair(const std::string& text) {
+  const auto colon = text.find(':');
+  double a = 0, b = 0;
+  if (colon == std::string::npos || std::from_chars(text.data(), text.data() + colon, a).ec != std::errc() ||
+      std::from_chars(text.data() + colon + 1, text.data() + text.size(), b).ec != std::errc())
+    return std::nullopt;
+  return std::make_pair(a, b);
+}
+
 std::string usage_text(const VerbSpec& spec) {
   std::ostringstream s;
   s << "usage: lodestone-cli " << spec.name << ' ' << spec.synopsis << "\n\n" << spec.summary << "\n";

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace lodestone::cli {
@@ -48,5 +49,9 @@ class Args {
 };
 
 std::string usage_text(const VerbSpec& spec);
+
+// "A:B" as two numbers (--range LO:HI, --db-span A:B); nullopt when it is not of that form. The
+// caller checks what the numbers must satisfy and words the usage error.
+std::optional<std::pair<double, double>> number_pair(const std::string& text);
 
 }  // namespace lodestone::cli

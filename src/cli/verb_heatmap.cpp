@@ -1,7 +1,6 @@
 // `heatmap PROJECT -o FILE.png`: a site's field as an image (cell map or interpolated), as in the
 // paper's Figures 7-10.
 #include <cctype>
-#include <charconv>
 #include <iostream>
 
 #include "cli_inputs.h"
@@ -31,14 +30,10 @@ int run(const Args& args) {
   o.reversed = args.flag("reversed");
   o.show_points = !args.flag("hide-points");
   if (const auto range = args.get("range")) {
-    const auto colon = range->find(':');
-    double lo = 0, hi = 0;
-    const bool ok = colon != std::string::npos &&
-                    std::from_chars(range->data(), range->data() + colon, lo).ec == std::errc() &&
-                    std::from_chars(range->data() + colon + 1, range->data() + range->size(), hi).ec == std::errc();
-    if (!ok || !(hi > lo)) throw UsageError("--range expects LO:HI in uT with LO < HI, e.g. 30:70");
-    o.lo = lo;
-    o.hi = hi;
+    const auto lohi = number_pair(*range);
+    if (!lohi || !(lohi->second > lohi->first)) throw UsageError("--range expects LO:HI in uT with LO < HI, e.g. 30:70");
+    o.lo = lohi->first;
+    o.hi = lohi->second;
   }
   write_heatmap_image(sd, o, *out);
   std::cout << "wrote " << *out << "\n";

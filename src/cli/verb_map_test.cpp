@@ -2,7 +2,6 @@
 // built from the database inputs (projects' fingerprints, walks' readings), the test walk's
 // readings are predicted at their true positions, and every method is scored on the same readings:
 // those in a grid cell the database occupies.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +13,7 @@
 #include "field/field_raster.h"
 #include "gpmap/gp_fit.h"
 #include "gpmap/gp_map.h"
-#include "io/fingerprint_csv.h"
+#include "io/csv_reader.h"
 #include "io/json_writer.h"
 #include "verbs.h"
 
@@ -38,13 +37,10 @@ Component map_component(const std::string& key) {
 std::pair<double, double> span_option(const Args& args, const std::string& name) {
   const auto v = args.get(name);
   if (!v) return {0.0, 1.0};
-  const auto colon = v->find(':');
-  double a = 0, b = 0;
-  const bool ok = colon != std::string::npos &&
-                  std::from_chars(v->data(), v->data() + colon, a).ec == std::errc() &&
-                  std::from_chars(v->data() + colon + 1, v->data() + v->size(), b).ec == std::errc();
-  if (!ok || !(a >= 0 && a < b && b <= 1)) throw UsageError("--" + name + " expects A:B with 0 <= A < B <= 1, e.g. 0:0.5");
-  return {a, b};
+  const auto ab = number_pair(*v);
+  if (!ab || !(ab->first >= 0 && ab->first < ab->second && ab->second <= 1))
+    throw UsageError("--" + name + " expects A:B with 0 <= A < B <= 1, e.g. 0:0.5");
+  return *ab;
 }
 
 // The part of a walk between fractions a and b of its duration.
@@ -75,17 +71,8 @@ bool is_project(const std::string& path) {
   std::ifstream f(path);
   std::string header;
   std::getline(f, header);
-  std::string cell;
-  for (char ch : header + ",") {
-    if (ch == ',' || ch == ';' || ch == '\t') {
-      while (!cell.empty() && (cell.back() == ' ' || cell.back() == '\r')) cell.pop_back();
-      if (cell == "site" || cell == "n") return true;
-      cell.clear();
-    } else if (ch != ' ' || !cell.empty()) {
-      cell += ch;
-    }
-  }
-  return false;
+  const CsvTable t = parse_csv(header, path);
+  return t.has_column("site") || t.has_column("n");
 }
 
 using CellKey = std::pair<long long, long long>;
@@ -137,16 +124,17 @@ int run(const Args& args) {
   validate_gp_input(in);
 
   // The database binned at --cell: which cells are occupied (the scored readings) and their means.
-  std::map<CellKey, std::pair<double, int>> cells;
-  std::map<CellKey, std::pair<double, double>> centroid;
+  struct CellSum {
+    double value = 0, x = 0, y = 0;
+    int n = 0;
+  };
+  std::map<CellKey, CellSum> cells;
   for (const auto& o : in.obs) {
-    const CellKey k = cell_of(o.x, o.y, cell);
-    auto& s = cells[k];
-    s.first += o.value;
-    ++s.second;
-    auto& cxy = centroid[k];
-    cxy.first += o.x;
-    cxy.second += o.y;
+    CellSum& s = cells[cell_of(o.x, o.y, cell)];
+    s.value += o.value;
+    s.x += o.x;
+    s.y += o.y;
+    ++s.n;
   }
 
   std::vector<Walk> tests;
@@ -161,17 +149,16 @@ int run(const Args& args) {
   int basis = 0;
   if (method == "cells") {
     for (size_t i = 0; i < scored.size(); ++i) {
-      const auto& s = cells.at(cell_of(scored[i].x, scored[i].y, cell));
-      mean[i] = s.first / s.second;
+      const CellSum& s = cells.at(cell_of(scored[i].x, scored[i].y, cell));
+      mean[i] = s.value / s.n;
     }
   } else if (method == "idw") {
     std::vector<Fingerprint> fps;
     for (const auto& [k, s] : cells) {
       Fingerprint fp;
-      const auto& cxy = centroid.at(k);
-      fp.position = {cxy.first / s.second, cxy.second / s.second};
+      fp.position = {s.x / s.n, s.y / s.n};
       fp.mean.fill(std::nan(""));
-      fp.mean[static_cast<int>(c)] = s.first / s.second;
+      fp.mean[static_cast<int>(c)] = s.value / s.n;
       fps.push_back(fp);
     }
     const RasterParams rp;

@@ -213,3 +213,37 @@ TEST(Cli, HeatmapMethodComponentAndRangeOptions) {
   r = cli("heatmap " + project + " --range 70:30 -o " + (work_dir() / "x.png").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
 }
+
+TEST(Cli, MapTestScoresEveryMethodOnTheSameReadings) {
+  const std::string eight = std::string(LODESTONE_DATASETS) + "/kok-solin-1d-magslam/eight.csv";
+  const std::string common = "map-test " + eight + " --test " + eight + " --db-span 0:0.5 --test-span 0.5:1 --every 0.5 --json";
+  const CliRun gp = cli(common + " --method gp");
+  const CliRun cells = cli(common + " --method cells");
+  ASSERT_EQ(gp.exit_code, 0) << gp.out;
+  ASSERT_EQ(cells.exit_code, 0) << cells.out;
+  const JsonValue g = lodestone::parse_json(gp.out, "gp"), c = lodestone::parse_json(cells.out, "cells");
+  for (const char* k : {"n", "rmse_ut", "mae_ut", "coverage95_pct", "method", "component"}) {
+    EXPECT_NE(g.find(k), nullptr) << k;
+    EXPECT_NE(c.find(k), nullptr) << k;
+  }
+  EXPECT_EQ(number(g, "n"), number(c, "n"));
+  EXPECT_GT(number(g, "n"), 30);
+  EXPECT_TRUE(c.find("coverage95_pct")->is_null());
+  EXPECT_GT(number(g, "coverage95_pct"), 80);
+  // F of this walk has a 3.8 uT sd; a map that predicts nothing is off by about that.
+  EXPECT_LT(number(g, "rmse_ut"), 2.2);
+  const JsonValue* hyper = g.find("hyper");
+  ASSERT_NE(hyper, nullptr);
+  for (const char* k : {"kernel", "signal_sd_ut", "length_scale_m", "noise_sd_ut", "calibration_sd_ut"})
+    EXPECT_NE(hyper->find(k), nullptr) << k;
+}
+
+TEST(Cli, MapTestTakesAProjectAndRefusesBadSpans) {
+  const std::string demo = (demo_dir() / "demo.lodestone").string();
+  const CliRun r = cli("map-test " + demo + " --site House --test " + demo + " --method idw --cell 1 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_GT(number(lodestone::parse_json(r.out, "map-test"), "n"), 10);
+  const CliRun bad = cli("map-test " + demo + " --test " + demo + " --db-span 0.6:0.5");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--db-span expects A:B"), std::string::npos) << bad.out;
+}

@@ -107,11 +107,11 @@ struct CvPoint {
   Obs neighbours;   // nearest training readings of the other folds
 };
 
-std::vector<CvPoint> cv_points(const Obs& obs, const std::vector<int>& fold, const GpFitOptions& opt) {
+std::vector<CvPoint> cv_points(const Obs& obs, const std::vector<int>& fold, double spacing, const GpFitOptions& opt) {
   std::vector<CvPoint> out;
   if (opt.folds < 2) return out;
   // Scored where the map is meant to be used: near readings of the other folds.
-  const double near_m = std::max(0.5, 1.5 * typical_spacing(obs));
+  const double near_m = std::max(0.5, 1.5 * spacing);
   const size_t stride = std::max<size_t>(1, obs.size() / static_cast<size_t>(opt.cv_points));
   std::vector<std::pair<double, size_t>> d;
   for (size_t i = 0; i < obs.size(); i += stride) {
@@ -180,10 +180,7 @@ CvScore map_score(const GpInput& in, const std::vector<int>& fold, const std::ve
     } catch (const GpError&) {
       continue;
     }
-    GpHyper hh = h;
-    hh.calibration_sd_ut = 0.0;
-    hh.reading_sd_ut = 0.0;
-    const GpFieldMap map(train, hh);
+    const GpFieldMap map(train, h);   // predict() is the field's; no reading noise in it
     for (const auto& p : pts) {
       if (p.fold != f) continue;
       const GpPrediction pr = map.predict(p.held.x, p.held.y);
@@ -208,11 +205,12 @@ GpFit fit_gp(const GpInput& in, const GpFitOptions& opt) {
   Bounds b;
   for (const auto& o : obs) b.extend({o.x, o.y});
   const double extent = std::max({b.width(), b.height(), 1e-3});
-  const double spacing = std::max(typical_spacing(obs), extent * 1e-4);
+  const double nn_spacing = typical_spacing(obs);
+  const double spacing = std::max(nn_spacing, extent * 1e-4);
 
   const std::vector<Obs> blocks = likelihood_blocks(obs, opt);
   const std::vector<int> fold = assign_folds(obs, in.groups, std::max(1, opt.folds));
-  const std::vector<CvPoint> cv = cv_points(obs, fold, opt);
+  const std::vector<CvPoint> cv = cv_points(obs, fold, nn_spacing, opt);
 
   GpFit fit;
   fit.cv_points = static_cast<int>(cv.size());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include <Eigen/Cholesky>
 
@@ -12,7 +13,8 @@ namespace {
 constexpr double kTileScales = 2.0;     // tile side, in length-scales
 constexpr double kMarginScales = 2.5;   // readings this far beyond the tile are used
 constexpr double kPadScales = 1.0;      // basis box beyond the readings (the Dirichlet boundary)
-constexpr double kMaxTilesPerAxis = 4000;
+constexpr double kMaxTilesPerAxis = 1000;
+constexpr int kMaxPerAxis = 60;         // frequencies per axis: at most ~2,800 basis functions a tile
 }  // namespace
 
 GpFieldMap::GpFieldMap(const GpInput& in, const GpHyper& h) : hyper_(h), component_(in.component) {
@@ -30,6 +32,10 @@ GpFieldMap::GpFieldMap(const GpInput& in, const GpHyper& h) : hyper_(h), compone
   const double wmax = gp_frequency_cutoff(h);
   const double step = std::numbers::pi / (2.0 * half_box_m_);   // sqrt(lambda) per unit of n
   n_per_axis_ = std::max(1, static_cast<int>(std::ceil(wmax / step)));
+  // Only when the tiles had to grow (a length-scale tiny against the floor) is this exceeded.
+  if (n_per_axis_ > kMaxPerAxis)
+    throw GpError("the fitted length-scale (" + std::to_string(l) + " m) is too short to map a floor of " +
+                  std::to_string(std::max(bounds_.width(), bounds_.height())) + " m");
   for (int a = 1; a <= n_per_axis_; ++a)
     for (int b = 1; b <= n_per_axis_; ++b)
       if (step * step * (a * a + b * b) <= wmax * wmax) freq_.emplace_back(a, b);
@@ -83,8 +89,8 @@ void GpFieldMap::basis(double x, double y, double cx, double cy, double* out) co
   // all multiples come from one sin/cos pair per axis by the angle-addition recurrence.
   const double L = half_box_m_;
   const double tx = std::numbers::pi * (x - cx + L) / (2 * L), ty = std::numbers::pi * (y - cy + L) / (2 * L);
-  double sx[256], sy[256];
-  const int n = std::min(n_per_axis_, 255);
+  double sx[kMaxPerAxis + 1], sy[kMaxPerAxis + 1];   // the constructor refuses more
+  const int n = n_per_axis_;
   const double cx1 = std::cos(tx), sx1 = std::sin(tx), cy1 = std::cos(ty), sy1 = std::sin(ty);
   double c = cx1, s = sx1, c2 = cy1, s2 = sy1;
   for (int a = 1; a <= n; ++a) {
