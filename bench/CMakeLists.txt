@@ -17,3 +17,6 @@ if(TARGET lodestone_models)
 else()
   target_compile_definitions(bench_live_update PRIVATE LODESTONE_BENCH_WITH_MODELS=0)
 endif()
+# GP field maps: fit and predict 10^4 / 10^5 readings, a 200 x 200 raster, against a dense exact GP.
+add_executable(bench_gpmap bench_gpmap.cpp)
+target_link_libraries(bench_gpmap PRIVATE lodestone_core lodestone_flags benchmark::benchmark)
