@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <memory>
+
+#include "gpmap/gp_fit.h"
+#include "gpmap/gp_raster.h"
 #include <stdexcept>
 
 #include "field/colormap.h"
@@ -41,12 +44,38 @@ void ensure_gui_application() {
   std::setlocale(LC_NUMERIC, "C");
 }
 
+namespace {
+
+Raster field_raster(const SiteData& sd, const HeatmapOptions& o, const RasterParams& rp) {
+  switch (o.method) {
+    case HeatmapOptions::Method::Idw: return idw_raster(sd.fingerprints, sd.site, o.component, rp);
+    case HeatmapOptions::Method::Gp: {
+      const GpInput in = gp_input_from_fingerprints(sd.fingerprints, o.component);
+      const GpFieldMap map(in, fit_gp(in).hyper);
+      return gp_raster(map, sd.fingerprints, sd.site, o.show_sd ? GpRasterValue::Sd : GpRasterValue::Mean, rp);
+    }
+    case HeatmapOptions::Method::Cells: break;
+  }
+  return cell_raster(sd.fingerprints, sd.site, o.component, rp);
+}
+
+QString method_title(const HeatmapOptions& o) {
+  switch (o.method) {
+    case HeatmapOptions::Method::Idw: return QStringLiteral("interpolated (IDW)");
+    case HeatmapOptions::Method::Gp:
+      return o.show_sd ? QStringLiteral("Gaussian process sd") : QStringLiteral("Gaussian process mean");
+    case HeatmapOptions::Method::Cells: break;
+  }
+  return QStringLiteral("cell map");
+}
+
+}  // namespace
+
 void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std::string& path) {
   ensure_gui_application();
   RasterParams rp;
   rp.metres_per_pixel = 0.05;
-  const Raster r = o.interpolated ? idw_raster(sd.fingerprints, sd.site, o.component, rp)
-                                  : cell_raster(sd.fingerprints, sd.site, o.component, rp);
+  const Raster r = field_raster(sd, o, rp);
   const double lo = o.lo.value_or(r.min_value()), hi = o.hi.value_or(r.max_value());
   if (!std::isfinite(lo) || !std::isfinite(hi))
     throw std::runtime_error("no fingerprint of this site has a " + std::string(component_name(o.component)) +
@@ -127,8 +156,7 @@ void write_heatmap_image(const SiteData& sd, const HeatmapOptions& o, const std:
   const QString title = QStringLiteral("%1 - %2 [uT], %3").arg(QString::fromStdString(sd.site.name),
                                                                 QString::fromUtf8(component_name(o.component).data(),
                                                                                   static_cast<int>(component_name(o.component).size())),
-                                                                o.interpolated ? QStringLiteral("interpolated (IDW)")
-                                                                               : QStringLiteral("cell map"));
+                                                                method_title(o));
   p.drawText(QRectF(margin, 8, img.width() - 2 * margin, title_h), Qt::AlignLeft | Qt::AlignVCenter, title);
   const QRectF bar(map_origin.x() + map_w + 30, map_origin.y(), 22, map_h);
   QImage ramp(1, 256, QImage::Format_RGB32);

@@ -12,7 +12,8 @@ namespace lodestone::cli {
 
 struct HeatmapOptions {
   Component component = Component::F;
-  bool interpolated = false;            // IDW instead of the cell map
+  enum class Method { Cells, Idw, Gp } method = Method::Cells;
+  bool show_sd = false;                 // with Gp: the map's sd instead of its mean
   std::optional<double> lo, hi;         // fixed colour range (uT); automatic when unset
   bool reversed = false;
   bool show_points = true;

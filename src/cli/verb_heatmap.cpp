@@ -1,4 +1,4 @@
-// `heatmap PROJECT -o FILE.png`: a site's field as an image (cell map or interpolated), as in the
+// `heatmap PROJECT -o FILE.png`: a site's field as an image (cell map, interpolated, GP mean or sd), as in the
 // paper's Figures 7-10.
 #include <cctype>
 #include <iostream>
@@ -23,9 +23,14 @@ int run(const Args& args) {
   if (!c) throw UsageError("--component must be one of x, y, z, f, hp, v, h");
   o.component = *c;
   const std::string method = args.get_or("method", args.flag("interpolate") ? "idw" : "cells");
-  if (method != "cells" && method != "idw") throw UsageError("--method must be cells or idw");
-  if (args.flag("interpolate") && method == "cells") throw UsageError("--interpolate contradicts --method cells");
-  o.interpolated = method == "idw";
+  if (method != "cells" && method != "idw" && method != "gp") throw UsageError("--method must be cells, idw or gp");
+  if (args.flag("interpolate") && method != "idw") throw UsageError("--interpolate contradicts --method " + method);
+  o.method = method == "idw" ? HeatmapOptions::Method::Idw
+             : method == "gp" ? HeatmapOptions::Method::Gp : HeatmapOptions::Method::Cells;
+  const std::string show = args.get_or("show", "mean");
+  if (show != "mean" && show != "sd") throw UsageError("--show must be mean or sd");
+  if (show == "sd" && method != "gp") throw UsageError("--show sd needs --method gp (only the GP map has an uncertainty)");
+  o.show_sd = show == "sd";
   o.draw_plan = !args.flag("no-plan");
   o.reversed = args.flag("reversed");
   o.show_points = !args.flag("hide-points");
@@ -43,11 +48,12 @@ int run(const Args& args) {
 Verb heatmap_verb() {
   VerbSpec s;
   s.name = "heatmap";
-  s.synopsis = "PROJECT [--component F] [--method cells|idw] [--range MIN:MAX] -o FILE.png";
-  s.summary = "Draw a site's field map (cells or interpolated) with a legend in uT.";
+  s.synopsis = "PROJECT [--component F] [--method cells|idw|gp] [--show mean|sd] [--range MIN:MAX] -o FILE.png";
+  s.summary = "Draw a site's field map (cells, interpolated or Gaussian process, or the GP's sd) with a legend in uT.";
   s.options = {{"output", "FILE", "image to write (.png)"},
                {"component", "x|y|z|f|hp|v|h", "component: X', Y', Z', F (default), H', tilt-compensated Z, H"},
-               {"method", "cells|idw", "cell map (default, paper Figure 7) or inverse-distance interpolation masked to the surveyed rooms"},
+               {"method", "cells|idw|gp", "cell map (default, paper Figure 7), inverse-distance interpolation, or the Gaussian-process map, masked to the surveyed rooms"},
+               {"show", "mean|sd", "with --method gp: the predicted field (default) or its sd in uT"},
                {"interpolate", "", "the same as --method idw"},
                {"range", "LO:HI", "fixed colour range in uT (to compare surveys)"},
                {"reversed", "", "reverse the colour map"},

@@ -209,9 +209,30 @@ TEST(Cli, HeatmapMethodComponentAndRangeOptions) {
   EXPECT_EQ(slurp(old), slurp(idw));
   r = cli("heatmap " + project + " --method kriging -o " + (work_dir() / "x.png").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
-  EXPECT_NE(r.out.find("--method must be cells or idw"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--method must be cells, idw or gp"), std::string::npos) << r.out;
   r = cli("heatmap " + project + " --range 70:30 -o " + (work_dir() / "x.png").string());
   EXPECT_EQ(r.exit_code, 2) << r.out;
+}
+
+TEST(Cli, HeatmapGaussianProcessMeanAndSd) {
+  const std::string project = (demo_dir() / "demo.lodestone").string();
+  const fs::path mean = work_dir() / "hm-gp.png", sd = work_dir() / "hm-gp-sd.png", cells = work_dir() / "hm-c.png";
+  for (const auto& [args, out] : {std::pair{std::string("--method gp"), mean}, std::pair{std::string("--method gp --show sd"), sd},
+                                  std::pair{std::string("--method cells"), cells}}) {
+    const CliRun r = cli("heatmap " + project + " " + args + " -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << args << ": " << r.out;
+    EXPECT_GT(fs::file_size(out), 10000u) << args;
+  }
+  auto slurp = [](const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_NE(slurp(mean), slurp(sd));
+  EXPECT_NE(slurp(mean), slurp(cells));
+  // Only the GP map has an uncertainty to show.
+  const CliRun bad = cli("heatmap " + project + " --method idw --show sd -o " + (work_dir() / "x.png").string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--show sd needs --method gp"), std::string::npos) << bad.out;
 }
 
 TEST(Cli, MapTestScoresEveryMethodOnTheSameReadings) {

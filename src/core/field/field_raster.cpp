@@ -27,8 +27,6 @@ double Raster::max_value() const {
   return m;
 }
 
-namespace {
-
 Raster empty_raster(const std::vector<Fingerprint>& fps, const Site& site, const RasterParams& p) {
   if (!(p.metres_per_pixel > 0.0)) throw std::invalid_argument("raster resolution must be positive");
   Bounds b;
@@ -54,8 +52,6 @@ bool masked_out(const Site& site, const RasterParams& p, const Point2& c) {
   if (site.in_obstacle(c)) return true;
   return p.mask_to_rooms && !site.rooms.empty() && site.room_at(c) < 0;
 }
-
-}  // namespace
 
 Raster cell_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,
                    const RasterParams& params) {

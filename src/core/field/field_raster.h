@@ -31,6 +31,12 @@ struct RasterParams {
   bool mask_to_rooms = true;             // when the site has rooms, pixels outside all rooms stay NaN
 };
 
+// The pixel grid every raster of these fingerprints and rooms uses (margin around both), all NaN.
+// Throws std::invalid_argument when there is nothing to draw or the raster would be too large.
+Raster empty_raster(const std::vector<Fingerprint>& fps, const Site& site, const RasterParams& params);
+// True for a pixel centre no map draws: inside an obstacle, or outside every room (mask_to_rooms).
+bool masked_out(const Site& site, const RasterParams& params, const Point2& c);
+
 // Cell map: each pixel takes the value of the fingerprint whose cell (site.grid_cell_m square
 // centred on it) contains it.
 Raster cell_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,

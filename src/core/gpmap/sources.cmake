@@ -5,4 +5,5 @@ target_sources(lodestone_core PRIVATE
   gpmap/gp_exact.cpp
   gpmap/gp_fit.cpp
   gpmap/gp_map.cpp
+  gpmap/gp_raster.cpp
 )

@@ -8,6 +8,7 @@
 #include "gpmap/gp_exact.h"
 #include "gpmap/gp_fit.h"
 #include "gpmap/gp_map.h"
+#include "gpmap/gp_raster.h"
 
 namespace lodestone {
 namespace {
@@ -141,6 +142,48 @@ TEST(GpMap, TheSmallestInputGivesAFiniteMap) {
     EXPECT_TRUE(std::isfinite(p.mean_ut));
     EXPECT_TRUE(std::isfinite(p.sd_ut));
   }
+}
+
+}  // namespace
+}  // namespace lodestone
+
+namespace lodestone {
+namespace {
+
+// The raster of a map: sd small at the fingerprints, larger between them, NaN outside the room.
+TEST(GpRaster, SdGrowsAwayFromFingerprintsAndOutsideRoomsIsMasked) {
+  std::vector<Fingerprint> fps;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 4; ++j) {
+      Fingerprint fp;
+      fp.position = {0.5 + 2.0 * i, 0.5 + 2.0 * j};
+      fp.mean.fill(std::nan(""));
+      fp.mean[static_cast<int>(Component::F)] = 48 + 3 * std::sin(fp.position.x) + std::cos(fp.position.y);
+      fps.push_back(fp);
+    }
+  Site site;
+  site.rooms.push_back({"Room", {{0, 0}, {9, 0}, {9, 7}, {0, 7}}});
+  const GpInput in = gp_input_from_fingerprints(fps, Component::F);
+  GpHyper h;
+  h.mean_ut = 48;
+  h.signal_sd_ut = 2;
+  h.length_scale_m = 1.5;
+  h.noise_sd_ut = 0.2;
+  const GpFieldMap map(in, h);
+  RasterParams rp;
+  rp.metres_per_pixel = 0.25;
+  const Raster mean = gp_raster(map, fps, site, GpRasterValue::Mean, rp);
+  const Raster sd = gp_raster(map, fps, site, GpRasterValue::Sd, rp);
+  ASSERT_EQ(mean.width, sd.width);
+  auto at = [&](const Raster& r, double x, double y) {
+    const int col = static_cast<int>((x - r.origin_x) / r.metres_per_pixel);
+    const int row = r.height - 1 - static_cast<int>((y - r.origin_y) / r.metres_per_pixel);
+    return r.at(col, row);
+  };
+  EXPECT_LT(at(sd, 0.6, 0.6), at(sd, 1.6, 1.6));   // at a fingerprint vs between four
+  EXPECT_NEAR(at(mean, 2.5, 2.5), 48 + 3 * std::sin(2.5) + std::cos(2.5), 0.5);
+  EXPECT_TRUE(std::isnan(at(mean, 9.2, 3.0)));      // outside the room
+  EXPECT_GT(sd.max_value(), sd.min_value());
 }
 
 }  // namespace
