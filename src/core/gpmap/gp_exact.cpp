@@ -32,13 +32,24 @@ ExactGp::ExactGp(std::vector<GpObservation> obs, const GpHyper& h) : obs_(std::m
 
 GpPrediction ExactGp::predict(double x, double y) const {
   Eigen::VectorXd ks(static_cast<Eigen::Index>(obs_.size()));
-  for (size_t i = 0; i < obs_.size(); ++i)
-    ks[static_cast<Eigen::Index>(i)] = gp_covariance(hyper_, std::hypot(x - obs_[i].x, y - obs_[i].y));
   GpPrediction p;
+  for (size_t i = 0; i < obs_.size(); ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    const double dx = x - obs_[i].x, dy = y - obs_[i].y, r = std::hypot(dx, dy);
+    ks[k] = gp_covariance(hyper_, r);
+    const double w = alpha_[k] * gp_covariance_slope(hyper_, r);   // the mean's gradient
+    p.grad_x += w * dx;
+    p.grad_y += w * dy;
+  }
   p.mean_ut = hyper_.mean_ut + ks.dot(alpha_);
   llt_.matrixL().solveInPlace(ks);
   p.sd_ut = std::sqrt(std::max(0.0, gp_covariance(hyper_, 0.0) - ks.squaredNorm()));
   return p;
+}
+
+double gp_reading_var(const GpHyper& h, const GpPrediction& p) {
+  const double d2 = h.position_sd_m * h.position_sd_m;
+  return p.sd_ut * p.sd_ut + h.reading_noise_var() + d2 * (p.grad_x * p.grad_x + p.grad_y * p.grad_y);
 }
 
 double ExactGp::log_marginal_likelihood() const {

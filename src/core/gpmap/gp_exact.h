@@ -17,7 +17,14 @@ namespace lodestone {
 struct GpPrediction {
   double mean_ut = 0.0;
   double sd_ut = 0.0;   // of the field itself; a new reading adds GpHyper::reading_noise_var()
+  // Gradient of the predicted mean (uT/m): with GpHyper::position_sd_m, what a reading's position
+  // error costs there.
+  double grad_x = 0.0, grad_y = 0.0;
 };
+
+// Variance of a new reading at a point whose field prediction is p (uT^2): the field's, the
+// reading's noise, and its position error through the field's gradient.
+double gp_reading_var(const GpHyper& h, const GpPrediction& p);
 
 class ExactGp {
  public:

@@ -134,6 +134,7 @@ std::vector<CvPoint> cv_points(const Obs& obs, const std::vector<int>& fold, dou
 struct CvScore {
   double nlpd = std::numeric_limits<double>::infinity();
   std::vector<double> resid, var;   // of each scored reading (var: reading's predictive variance)
+  std::vector<double> grad2;        // squared gradient of the predicted mean there (uT^2/m^2)
 };
 
 CvScore score(const std::vector<CvPoint>& pts, const GpHyper& h) {
@@ -150,17 +151,89 @@ CvScore score(const std::vector<CvPoint>& pts, const GpHyper& h) {
     const double r = p.held.value - pr.mean_ut;
     s.resid.push_back(r);
     s.var.push_back(v);
+    s.grad2.push_back(pr.grad_x * pr.grad_x + pr.grad_y * pr.grad_y);
     sum += 0.5 * r * r / v + 0.5 * std::log(2 * std::numbers::pi * v);
   }
   s.nlpd = pts.empty() ? 0.0 : sum / static_cast<double>(pts.size());
   return s;
 }
 
-double inside_share(const CvScore& s, double extra_var) {
+// The predictive variance of held-out reading i with the calibration's terms: an extra white
+// variance b2, a position variance d2 (times the squared gradient), all scaled by k2.
+double calibrated_var(const CvScore& s, size_t i, double b2, double d2, double k2) {
+  return k2 * (s.var[i] + b2 + d2 * s.grad2[i]);
+}
+
+double inside_share(const CvScore& s, double b2, double d2 = 0.0, double k2 = 1.0) {
   size_t in = 0;
   for (size_t i = 0; i < s.resid.size(); ++i)
-    if (std::abs(s.resid[i]) <= 1.959964 * std::sqrt(s.var[i] + extra_var)) ++in;
+    if (std::abs(s.resid[i]) <= 1.959964 * std::sqrt(calibrated_var(s, i, b2, d2, k2))) ++in;
   return s.resid.empty() ? 1.0 : static_cast<double>(in) / static_cast<double>(s.resid.size());
+}
+
+double mean_nlpd(const CvScore& s, double b2, double d2, double k2 = 1.0) {
+  double sum = 0.0;
+  for (size_t i = 0; i < s.resid.size(); ++i) {
+    const double v = calibrated_var(s, i, b2, d2, k2);
+    sum += 0.5 * s.resid[i] * s.resid[i] / v + 0.5 * std::log(2 * std::numbers::pi * v);
+  }
+  return s.resid.empty() ? 0.0 : sum / static_cast<double>(s.resid.size());
+}
+
+struct Calibration {
+  double extra_sd = 0.0;      // b
+  double position_sd = 0.0;   // delta
+  double scale = 1.0;         // k
+};
+
+// The held-out readings' predictive spread, calibrated in two steps. First its shape: the extra
+// white sd b (a recording's offset) and the position sd delta (what a reading's position error costs
+// where the field is steep) that maximise their likelihood, delta at most half a length-scale (the
+// first-order propagation holds). Then its size: the one factor k on the whole predictive sd, within
+// [1/2, 2], that puts `coverage` of them inside the interval (shrinking as well as growing); if 2 is
+// not enough, b grows until it is.
+Calibration calibrate(const CvScore& s, double noise_sd, double length_scale, double coverage) {
+  Calibration c;
+  if (s.resid.empty()) return c;
+  const double d_max = 0.5 * length_scale;
+  auto objective = [&](const std::vector<double>& x) {
+    const double b = std::abs(x[0]), d = std::abs(x[1]);
+    if (d > d_max) return 1e300;
+    return mean_nlpd(s, b * b, d * d);
+  };
+  const double b0 = std::max(0.05, 0.3 * noise_sd), d0 = 0.05 * length_scale;
+  const auto r = nelder_mead(objective, {b0, d0}, {b0, d0}, 120, 1e-7);
+  // The optimum is often on a boundary (no extra sd, or no position error): take it there when the
+  // simplex only crept towards it.
+  std::vector<double> best = r.x;
+  for (const std::vector<double>& x : {std::vector<double>{0.0, r.x[1]}, std::vector<double>{r.x[0], 0.0},
+                                       std::vector<double>{0.0, 0.0}})
+    if (objective(x) <= objective(best) + 1e-9) best = x;
+  c.extra_sd = std::abs(best[0]);
+  c.position_sd = std::abs(best[1]);
+  const double b2 = c.extra_sd * c.extra_sd, d2 = c.position_sd * c.position_sd;
+  constexpr double k_lo = 0.5, k_hi = 2.0;
+  if (inside_share(s, b2, d2, k_lo * k_lo) >= coverage) {
+    c.scale = k_lo;
+  } else if (inside_share(s, b2, d2, k_hi * k_hi) >= coverage) {
+    // The share inside grows with k: bisect for the smallest that reaches the target.
+    double lo = k_lo, hi = k_hi;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (inside_share(s, b2, d2, mid * mid) >= coverage ? hi : lo) = mid;
+    }
+    c.scale = hi;
+  } else {
+    c.scale = k_hi;
+    double lo = b2, hi = std::max(1.0, 4 * b2);
+    while (inside_share(s, hi, d2, k_hi * k_hi) < coverage && hi < 1e8) hi *= 4;
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (inside_share(s, mid, d2, k_hi * k_hi) >= coverage ? hi : lo) = mid;
+    }
+    c.extra_sd = std::sqrt(hi);
+  }
+  return c;
 }
 
 // The held-out readings predicted by the map itself, built on the other folds: the calibration is
@@ -186,6 +259,7 @@ CvScore map_score(const GpInput& in, const std::vector<int>& fold, const std::ve
       const GpPrediction pr = map.predict(p.held.x, p.held.y);
       s.resid.push_back(p.held.value - pr.mean_ut);
       s.var.push_back(pr.sd_ut * pr.sd_ut + h.noise_sd_ut * h.noise_sd_ut + p.held.extra_var);
+      s.grad2.push_back(pr.grad_x * pr.grad_x + pr.grad_y * pr.grad_y);
     }
   }
   return s;
@@ -268,16 +342,17 @@ GpFit fit_gp(const GpInput& in, const GpFitOptions& opt) {
     for (double r : best_score.resid) ss += r * r;
     fit.cv_rmse_ut = std::sqrt(ss / static_cast<double>(best_score.resid.size()));
     fit.cv_coverage_before = inside_share(best_score, 0.0);
-    if (fit.cv_coverage_before < opt.coverage) {
-      // The share inside grows with the extra variance: bisect for the smallest that reaches it.
-      double lo = 0.0, hi = 1.0;
-      while (inside_share(best_score, hi) < opt.coverage && hi < 1e8) hi *= 4;
-      for (int it = 0; it < 50; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (inside_share(best_score, mid) >= opt.coverage ? hi : lo) = mid;
-      }
-      fit.hyper.calibration_sd_ut = std::sqrt(hi);
-    }
+    const Calibration c = calibrate(best_score, fit.hyper.noise_sd_ut, fit.hyper.length_scale_m, opt.coverage);
+    fit.cv_coverage_after =
+        inside_share(best_score, c.extra_sd * c.extra_sd, c.position_sd * c.position_sd, c.scale * c.scale);
+    // The factor scales every variance of the model: the signal's and the noise's together leave the
+    // mean as it is (the readings' own extra_var and the reading sd are measured, not scaled).
+    GpHyper& h = fit.hyper;
+    h.signal_sd_ut *= c.scale;
+    h.noise_sd_ut *= c.scale;
+    h.calibration_sd_ut = c.scale * c.extra_sd;
+    h.position_sd_m = c.scale * c.position_sd;
+    fit.calibration_scale = c.scale;
   }
   return fit;
 }

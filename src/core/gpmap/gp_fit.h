@@ -8,8 +8,12 @@
 //    pass share errors white noise does not model (the recording's offset, its position drift),
 //    so the likelihood alone picks too little noise and too short a length-scale; held-out
 //    segments see those errors. The best-scoring candidate is the map's model.
-// 3. Its predictive spread is calibrated on the same held-out readings: the extra sd that makes
-//    95 % of them fall inside the 95 % interval (0 when they already do).
+// 3. Its predictive spread is calibrated on the same held-out readings, predicted by the map itself
+//    built on the other folds: first its shape, by their likelihood (an extra white sd for what is
+//    shared by a pass, and a position sd for the readings' position error, which costs most where
+//    the field is steep), then its size, one factor on the whole predictive sd (within 1/2 .. 2,
+//    shrinking as well as growing) that puts 95 % of them inside the 95 % interval. The factor is
+//    applied to the signal and noise sd together, which leaves the mean unchanged.
 #pragma once
 
 #include <vector>
@@ -42,6 +46,8 @@ struct GpFit {
   double cv_nlpd = 0.0;
   double cv_rmse_ut = 0.0;
   double cv_coverage_before = 0.0;   // share of held-out readings in the 95 % interval, uncalibrated
+  double cv_coverage_after = 0.0;    // the same, calibrated
+  double calibration_scale = 1.0;    // the factor on the predictive sd (in hyper's signal and noise sd)
   int cv_points = 0;                 // held-out readings scored (0: too few to cross-validate)
   std::vector<GpCandidate> candidates;
 };

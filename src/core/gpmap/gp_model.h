@@ -33,8 +33,14 @@ struct GpHyper {
   // Sensor noise of one new reading that the observations do not carry (a fingerprint is a mean of
   // many samples, a reading is one sample): the median within-capture sd; 0 for walk readings.
   double reading_sd_ut = 0.0;
+  // Position error of a new reading relative to the database's frame (tracker drift between passes,
+  // a fingerprint placed in the wrong spot), found by the same cross-validation: where the field is
+  // steep it moves the reading by |grad f| * position_sd (a noisy-input GP, McHutchon and Rasmussen
+  // 2011, to first order). 0: positions exact.
+  double position_sd_m = 0.0;
 
-  // Variance a new reading adds to the field's predictive variance (uT^2).
+  // Variance a new reading adds to the field's predictive variance (uT^2), apart from its position
+  // error (GpFieldMap::reading_sd adds that, from the field's gradient there).
   double reading_noise_var() const {
     return noise_sd_ut * noise_sd_ut + calibration_sd_ut * calibration_sd_ut + reading_sd_ut * reading_sd_ut;
   }
@@ -42,10 +48,16 @@ struct GpHyper {
 
 // k(r) for two points r metres apart (uT^2).
 double gp_covariance(const GpHyper& h, double r);
+// k'(r) / r (uT^2/m^2), finite at r = 0: the gradient of k(|x - x'|) with respect to x is this
+// times (x - x').
+double gp_covariance_slope(const GpHyper& h, double r);
 // Spectral density of the 2-D kernel at angular frequency omega (rad/m), normalised so that its
 // integral over the plane divided by (2 pi)^2 is signal_sd^2.
 double gp_spectral_density(const GpHyper& h, double omega);
 // The angular frequency beyond which the kernel's spectrum is dropped by the reduced-rank map.
 double gp_frequency_cutoff(const GpHyper& h);
+// Share of the prior variance beyond gp_frequency_cutoff (of the continuous spectrum): 0.2 % for
+// the squared exponential, 3.5 % for the Matern 3/2, whose spectrum falls only as omega^-5.
+double gp_truncated_share(const GpHyper& h);
 
 }  // namespace lodestone

@@ -1,6 +1,10 @@
-// The tiled reduced-rank GP map agrees with the exact GP it approximates, says the prior far from
-// data, and refuses input no map can be made from.
+// The tiled reduced-rank GP map agrees with the exact GP it approximates (mean, sd and the mean's
+// gradient; the Matern without a variance floor near data), says the prior far from data, adds a
+// reading's position error where the field is steep, is calibrated by a factor that shrinks as well
+// as grows, and refuses input no map can be made from.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -51,15 +55,90 @@ TEST_P(MapAgreesWithExact, MeanAndSdOverTheFloor) {
       worst_mean = std::max(worst_mean, std::abs(a.mean_ut - b.mean_ut));
       worst_sd = std::max(worst_sd, std::abs(a.sd_ut - b.sd_ut));
     }
-  // Measured worst 0.21 (SE) and 0.42 uT (Matern) of a 2.5 uT signal sd, at tile edges: the tiles
-  // see readings 2.5 length-scales beyond them and the spectrum is cut; a wrong basis, spectrum or
-  // tiling is off by whole uT.
-  EXPECT_LT(worst_mean, GetParam() == GpKernel::SquaredExponential ? 0.3 : 0.55);
-  EXPECT_LT(worst_sd, GetParam() == GpKernel::SquaredExponential ? 0.12 : 0.5);
+  // Measured worst 0.21 (SE) and 0.39 uT (Matern) of a 2.5 uT signal sd in the mean, 0.07 and
+  // 0.21 uT in the sd, at tile edges: the tiles see readings 2.5 length-scales beyond them and the
+  // spectrum is cut. (The Matern's sd was 0.30 off when its left-out variance was added back as a
+  // floor.) A wrong basis, spectrum, residual or tiling is off by whole uT.
+  EXPECT_LT(worst_mean, GetParam() == GpKernel::SquaredExponential ? 0.3 : 0.5);
+  EXPECT_LT(worst_sd, GetParam() == GpKernel::SquaredExponential ? 0.12 : 0.3);
 }
 
 INSTANTIATE_TEST_SUITE_P(Kernels, MapAgreesWithExact,
                          ::testing::Values(GpKernel::SquaredExponential, GpKernel::Matern32));
+
+// A strong Matern field (signal sd 10 uT, noise 0.3): the 3.5 % of the prior variance beyond the
+// cutoff is 1.9 uT of sd, which added back would sit under the sd everywhere. Modelled as the
+// residual GP, the map's sd and mean follow the exact GP's near data.
+TEST(GpMap, TheMaternHasNoVarianceFloorNearData) {
+  const GpInput in = synthetic(400, 7);
+  GpHyper h = hyper(GpKernel::Matern32);
+  h.signal_sd_ut = 10;
+  const ExactGp exact(in.obs, h);
+  const GpFieldMap map(in, h);
+  EXPECT_GT(map.residual_length_scale(), 0.0);
+  EXPECT_EQ(GpFieldMap(in, hyper(GpKernel::SquaredExponential)).residual_length_scale(), 0.0);
+  double ss_mean = 0, ss_sd = 0;
+  int n = 0;
+  for (double x = 0.1; x < 6; x += 0.37)
+    for (double y = 0.1; y < 4; y += 0.41) {
+      const GpPrediction a = exact.predict(x, y), b = map.predict(x, y);
+      ss_mean += (a.mean_ut - b.mean_ut) * (a.mean_ut - b.mean_ut);
+      ss_sd += (a.sd_ut - b.sd_ut) * (a.sd_ut - b.sd_ut);
+      ++n;
+    }
+  // Measured rms 0.13 uT (mean) and 0.33 uT (sd); with the floor 0.30 and 1.06 uT.
+  EXPECT_LT(std::sqrt(ss_mean / n), 0.2);
+  EXPECT_LT(std::sqrt(ss_sd / n), 0.5);
+}
+
+// The gradient a prediction carries is the slope of its mean: exactly for the exact GP and the
+// squared-exponential map, to the residual GP's neighbour changes for the Matern map.
+TEST(GpMap, TheGradientIsTheSlopeOfTheMean) {
+  const GpInput in = synthetic(400, 7);
+  for (GpKernel k : {GpKernel::SquaredExponential, GpKernel::Matern32}) {
+    const GpHyper h = hyper(k);
+    const ExactGp exact(in.obs, h);
+    const GpFieldMap map(in, h);
+    const double e = 1e-4;
+    double worst_exact = 0, worst_map = 0, steepest = 0;
+    for (double x = 0.3; x < 6; x += 0.9)
+      for (double y = 0.3; y < 4; y += 0.7) {
+        const GpPrediction a = exact.predict(x, y), b = map.predict(x, y);
+        const double ax = (exact.predict(x + e, y).mean_ut - exact.predict(x - e, y).mean_ut) / (2 * e);
+        const double ay = (exact.predict(x, y + e).mean_ut - exact.predict(x, y - e).mean_ut) / (2 * e);
+        const double bx = (map.predict(x + e, y).mean_ut - map.predict(x - e, y).mean_ut) / (2 * e);
+        const double by = (map.predict(x, y + e).mean_ut - map.predict(x, y - e).mean_ut) / (2 * e);
+        worst_exact = std::max({worst_exact, std::abs(ax - a.grad_x), std::abs(ay - a.grad_y)});
+        worst_map = std::max({worst_map, std::abs(bx - b.grad_x), std::abs(by - b.grad_y)});
+        steepest = std::max(steepest, std::hypot(a.grad_x, a.grad_y));
+      }
+    EXPECT_LT(worst_exact, 1e-5);
+    // Measured 3e-8 (SE) and 0.02 uT/m (Matern) against slopes up to about 5 uT/m.
+    EXPECT_LT(worst_map, k == GpKernel::SquaredExponential ? 1e-5 : 0.1);
+    EXPECT_GT(steepest, 2.0);
+    // predict_many carries the same gradient.
+    const std::vector<GpPrediction> many = map.predict_many({{1.1, 2.3}});
+    const GpPrediction one = map.predict(1.1, 2.3);
+    EXPECT_NEAR(many[0].grad_x, one.grad_x, 1e-9);
+    EXPECT_NEAR(many[0].grad_y, one.grad_y, 1e-9);
+  }
+}
+
+// A reading's position error costs |grad| * position_sd of spread: nothing where the field is flat.
+TEST(GpMap, APositionErrorWidensTheReadingWhereTheFieldIsSteep) {
+  const GpInput in = synthetic(400, 7);
+  GpHyper h = hyper(GpKernel::SquaredExponential);
+  h.position_sd_m = 0.2;
+  const GpFieldMap map(in, h);
+  const GpPrediction p = map.predict(2.1, 1.7);
+  const double g2 = p.grad_x * p.grad_x + p.grad_y * p.grad_y;
+  EXPECT_GT(g2, 0.5);
+  EXPECT_NEAR(map.reading_sd(p), std::sqrt(p.sd_ut * p.sd_ut + 0.09 + 0.04 * g2), 1e-12);
+  GpPrediction flat = p;
+  flat.grad_x = flat.grad_y = 0;
+  EXPECT_NEAR(map.reading_sd(flat), std::sqrt(p.sd_ut * p.sd_ut + 0.09), 1e-12);
+  EXPECT_NEAR(gp_reading_var(h, p), map.reading_sd(p) * map.reading_sd(p), 1e-12);
+}
 
 TEST(GpMap, PredictManyEqualsPredict) {
   const GpInput in = synthetic(300, 3);
@@ -92,6 +171,11 @@ TEST(GpMap, FitRecoversTheFieldAndIsCalibrated) {
   const GpInput in = synthetic(600, 11);
   const GpFit fit = fit_gp(in);
   EXPECT_GT(fit.cv_points, 100);
+  // The calibrated factor puts just 95 % of the held-out readings inside (bisected, not at a bound).
+  EXPECT_GE(fit.cv_coverage_after, 0.95);
+  EXPECT_LT(fit.cv_coverage_after, 0.97);
+  EXPECT_GE(fit.calibration_scale, 0.5);
+  EXPECT_LE(fit.calibration_scale, 2.0);
   EXPECT_GT(fit.hyper.length_scale_m, 0.3);
   EXPECT_LT(fit.hyper.length_scale_m, 3.0);
   const GpFieldMap map(in, fit.hyper);
@@ -107,6 +191,53 @@ TEST(GpMap, FitRecoversTheFieldAndIsCalibrated) {
   EXPECT_LT(std::sqrt(sse / 300), 0.6);
   EXPECT_GT(inside, 0.88 * 300);
   EXPECT_LT(inside, 300);
+}
+
+// Readings whose recorded positions are off by 0.15 m on a steep field (up to ~10 uT/m), and the
+// same without: the calibration finds a position sd where there is one, none where there is not
+// (there the noise rung above the true 0.3 uT is too wide and the factor shrinks it), and fresh
+// readings fall in the 95 % interval about 95 % of the time either way.
+GpInput steep(int n, unsigned seed, double position_sd) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(0, 6), uy(0, 4);
+  std::normal_distribution<double> e(0, 0.3), p(0, position_sd > 0 ? position_sd : 1.0);
+  GpInput in;
+  for (int i = 0; i < n; ++i) {
+    const double x = ux(rng), y = uy(rng);
+    const double f = 48 + 8 * std::sin(1.3 * x) * std::cos(0.9 * y) + 2 * std::sin(0.4 * x + 2.1 * y);
+    const double px = position_sd > 0 ? x + p(rng) : x, py = position_sd > 0 ? y + p(rng) : y;
+    in.obs.push_back({px, py, f + e(rng), 0.0, 0, static_cast<double>(i)});
+  }
+  return in;
+}
+
+double fresh_coverage(const GpInput& db, const GpHyper& h, const GpInput& fresh) {
+  const GpFieldMap map(db, h);
+  int inside = 0;
+  for (const auto& o : fresh.obs) {
+    const GpPrediction p = map.predict(o.x, o.y);
+    if (std::abs(p.mean_ut - o.value) <= 1.959964 * map.reading_sd(p)) ++inside;
+  }
+  return static_cast<double>(inside) / static_cast<double>(fresh.obs.size());
+}
+
+TEST(GpFit, CalibrationFindsPositionErrorAndShrinksAsWellAsGrows) {
+  const GpInput jittered = steep(600, 11, 0.15), exact_pos = steep(600, 11, 0.0);
+  const GpFit a = fit_gp(jittered), b = fit_gp(exact_pos);
+  // Measured 0.09 m (the rest of the jitter's effect is in the noise rung) and 0.
+  EXPECT_GT(a.hyper.position_sd_m, 0.04);
+  EXPECT_LT(b.hyper.position_sd_m, 0.02);
+  // Measured 0.68: the held-out readings were 99.5 % inside before.
+  EXPECT_LT(b.calibration_scale, 0.95);
+  EXPECT_GT(b.cv_coverage_before, 0.97);
+  const double ca = fresh_coverage(jittered, a.hyper, steep(400, 12, 0.15));
+  const double cb = fresh_coverage(exact_pos, b.hyper, steep(400, 12, 0.0));
+  std::printf("position sd %.3f m, scale %.2f: fresh %.1f %%; exact positions: scale %.2f, fresh %.1f %%\n",
+              a.hyper.position_sd_m, a.calibration_scale, 100 * ca, b.calibration_scale, 100 * cb);
+  EXPECT_GT(ca, 0.9);
+  EXPECT_LT(ca, 0.99);
+  EXPECT_GT(cb, 0.9);
+  EXPECT_LT(cb, 0.99);
 }
 
 TEST(GpMap, BadInputIsRefusedWithAReason) {
