@@ -1,15 +1,21 @@
 // GP field maps: fit (hyper-parameters, cross-validation, calibration) and predict 10^4 and 10^5
-// readings; a 200 x 200 raster of mean and sd from a fitted map; and BM_ExactGp2000, the dense GP
-// on 2,000 readings (factor and 1,000 predictions with sd), the same-run baseline for ratios.
-// Targets: 10^4 readings under 1 s, 10^5 under 10 s, the raster under 50 ms, one core.
+// readings; a 200 x 200 raster of mean and sd from a fitted map; BM_ExactGp2000, the dense GP
+// on 2,000 readings (factor and 1,000 predictions with sd), the same-run baseline for ratios; and
+// the survey plan of a site with 1,000 fingerprints in 2,000 walkable cells, from cached
+// hyper-parameters (what the GUI does after every capture) and with the fit.
+// Targets: 10^4 readings under 1 s, 10^5 under 10 s, the raster under 50 ms, the plan from cached
+// hyper-parameters well under 1 s, one core.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 
 #include "gpmap/gp_exact.h"
 #include "gpmap/gp_fit.h"
 #include "gpmap/gp_map.h"
+#include "gpmap/gp_site_map.h"
+#include "gpmap/survey_plan.h"
 
 using namespace lodestone;
 
@@ -64,6 +70,19 @@ void BM_Raster200(benchmark::State& state) {
 }
 BENCHMARK(BM_Raster200)->Unit(benchmark::kMillisecond);
 
+// The same raster from a Matern 3/2 map, whose short-range residual GP (the part of the spectrum
+// the basis leaves out) costs a neighbour search and a small kriging solve per point.
+void BM_Raster200Matern(benchmark::State& state) {
+  const GpInput in = walk_readings(10000);
+  GpFitOptions opt;
+  opt.kernels = {GpKernel::Matern32};
+  const GpFieldMap map(in, fit_gp(in, opt).hyper);
+  const std::vector<Point2> pts = grid(map.data_bounds(), 200);
+  for (auto _ : state) benchmark::DoNotOptimize(map.predict_many(pts));
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pts.size()));
+}
+BENCHMARK(BM_Raster200Matern)->Unit(benchmark::kMillisecond);
+
 // The baseline: the same model as a dense GP. Its O(n^3) factor and O(n^2) sd per point are why
 // the map is tiled.
 void BM_ExactGp2000(benchmark::State& state) {
@@ -101,6 +120,56 @@ void BM_Map2000(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_Map2000)->Unit(benchmark::kMillisecond);
+
+// A 50 x 40 m hall (2,000 cells of 1 m) with fingerprints in 1,000 random cells: each the mean of
+// 100 samples of the same smooth field as walk_readings, 0.5 uT sensor noise.
+SiteData half_surveyed_hall() {
+  SiteData sd;
+  sd.site.name = "Hall";
+  sd.site.rooms = {Room{"Hall", {{0, 0}, {50, 0}, {50, 40}, {0, 40}}}};
+  std::vector<Point2> cells;
+  for (int j = 0; j < 40; ++j)
+    for (int i = 0; i < 50; ++i) cells.push_back({i + 0.5, j + 0.5});
+  std::mt19937_64 rng(11);
+  std::shuffle(cells.begin(), cells.end(), rng);
+  std::normal_distribution<double> noise(0.0, 0.05);   // 0.5 uT over sqrt(100) samples
+  for (size_t k = 0; k < 1000; ++k) {
+    const double x = cells[k].x, y = cells[k].y;
+    Fingerprint fp;
+    fp.position = cells[k];
+    fp.mean.fill(std::nan(""));
+    fp.stddev.fill(std::nan(""));
+    fp.mean[static_cast<int>(Component::F)] =
+        48 + 4 * std::sin(0.9 * x) * std::cos(1.3 * y) + 2 * std::sin(0.35 * x + 0.6 * y) + noise(rng);
+    fp.stddev[static_cast<int>(Component::F)] = 0.5;
+    fp.sample_count = 100;
+    fp.timestamp = static_cast<double>(k);
+    sd.fingerprints.push_back(fp);
+  }
+  return sd;
+}
+
+// The GUI's path after a capture when the fit is cached: the map from known hyper-parameters,
+// then the plan (coverage of 2,000 cells and 5 suggestions).
+void BM_SurveyPlanCachedHyper1000(benchmark::State& state) {
+  const SiteData sd = half_surveyed_hall();
+  const GpHyper cached = build_site_gp_map(sd, Component::F).fit.hyper;
+  for (auto _ : state) {
+    const SiteGpMap m = build_site_gp_map(sd, Component::F, &cached);
+    benchmark::DoNotOptimize(plan_survey(sd, &m.map, {}));
+  }
+}
+BENCHMARK(BM_SurveyPlanCachedHyper1000)->Unit(benchmark::kMillisecond);
+
+// The same with the hyper-parameter fit, as survey-plan runs it.
+void BM_FitAndSurveyPlan1000(benchmark::State& state) {
+  const SiteData sd = half_surveyed_hall();
+  for (auto _ : state) {
+    const SiteGpMap m = build_site_gp_map(sd, Component::F);
+    benchmark::DoNotOptimize(plan_survey(sd, &m.map, {}));
+  }
+}
+BENCHMARK(BM_FitAndSurveyPlan1000)->Unit(benchmark::kMillisecond)->Iterations(3);
 
 }  // namespace
 

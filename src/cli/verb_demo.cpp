@@ -1,5 +1,6 @@
 // `demo [--out DIR]`: the built-in demo site end to end without a window: the project file, the
 // Table IX/X evaluation, the F heatmap and a report, written to DIR.
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,20 @@ namespace lodestone::cli {
 namespace fs = std::filesystem;
 
 namespace {
+
+// A site name as a file name scripts need not quote: letters and digits, other runs as one '-'
+// ("House (re-survey)" -> "House-re-survey").
+std::string file_stem(const std::string& name) {
+  std::string out;
+  for (unsigned char c : name) {
+    if (std::isalnum(c))
+      out += static_cast<char>(c);
+    else if (!out.empty() && out.back() != '-')
+      out += '-';
+  }
+  while (!out.empty() && out.back() == '-') out.pop_back();
+  return out.empty() ? "site" : out;
+}
 
 int run(const Args& args) {
   const fs::path dir = args.get_or("out", "lodestone-demo");
@@ -56,7 +71,7 @@ int run(const Args& args) {
       text << "\n";
     }
     json.end_object();
-    const fs::path png = dir / (sd.site.name == "House" ? "heatmap-F.png" : "heatmap-F-" + sd.site.name + ".png");
+    const fs::path png = dir / (sd.site.name == "House" ? "heatmap-F.png" : "heatmap-F-" + file_stem(sd.site.name) + ".png");
     write_heatmap_image(sd, HeatmapOptions{}, png.string());
     written.push_back(png.string());
   }

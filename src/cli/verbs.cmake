@@ -8,6 +8,8 @@ target_sources(lodestone-cli PRIVATE
   verb_localize.cpp
   verb_heatmap.cpp
   verb_map_test.cpp
+  verb_survey_plan.cpp
+  verb_changes.cpp
 )
 target_sources(lodestone-cli PRIVATE verb_calibrate.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam.cpp)

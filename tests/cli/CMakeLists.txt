@@ -8,6 +8,16 @@ add_dependencies(test_cli lodestone-cli)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 
+# The GP-map verbs: survey-plan, changes, export --grid gp (on the demo and a real walk).
+add_executable(test_cli_gpmap test_cli_gpmap.cpp)
+target_link_libraries(test_cli_gpmap PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cli_gpmap PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>"
+                           LODESTONE_DATASETS="${LODESTONE_DATASETS}")
+set_target_properties(test_cli_gpmap PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+add_dependencies(test_cli_gpmap lodestone-cli)
+gtest_discover_tests(test_cli_gpmap DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
 # The live-source verbs (record, sensor-test): only with the sensors library.
 if(TARGET lodestone_sensors)
   add_executable(test_cli_sensors test_cli_sensors.cpp)

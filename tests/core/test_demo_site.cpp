@@ -1,6 +1,8 @@
 // The demo site behaves like the paper's buildings (Tables III, VII, VIII) and is deterministic.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "fingerprint/field_statistics.h"
 #include "sim/demo_site.h"
 #include "survey/unsurveyed_cells.h"
@@ -17,7 +19,9 @@ TEST(DemoSite, IndoorAndOutdoorVariabilityLikeTablesVIIAndVIII) {
   DemoOptions o;
   o.samples_per_cell = 20;
   const Project p = make_demo_project(o);
-  ASSERT_EQ(p.sites.size(), 2u);
+  ASSERT_EQ(p.sites.size(), 3u);
+  EXPECT_EQ(p.sites[1].site.name, "Street");
+  EXPECT_EQ(p.sites[2].site.name, "House (re-survey)");
   const auto& house = p.sites[0];
   EXPECT_GT(house.fingerprints.size(), 180u);  // about 14 x 16 m at 1 m, minus cabinets
   const auto in = field_statistics(house.fingerprints);
@@ -77,4 +81,53 @@ TEST(DemoSite, UnsurveyedCellsAreTheCabinetsAndTheGaps) {
   EXPECT_EQ(unsurveyed_cells(house, area).size(), 7u);
   house.fingerprints.erase(house.fingerprints.begin());
   EXPECT_EQ(unsurveyed_cells(house, area).size(), 8u);
+}
+
+// The re-survey: the house's grid a month later with new noise, the cabinet's obstacle moved; the
+// house itself (its fingerprints) is what it was before the re-survey existed.
+TEST(DemoSite, TheReSurveyMovesOneCabinetAndLeavesTheHouseAlone) {
+  DemoOptions o;
+  o.samples_per_cell = 20;
+  o.walk_count = 0;
+  const Project p = make_demo_project(o);
+  const SiteData& house = p.sites[0];
+  EXPECT_EQ(house.fingerprints.size(), make_demo_house(o).fingerprints.size());
+  for (size_t i = 0; i < house.fingerprints.size(); ++i)
+    ASSERT_EQ(house.fingerprints[i].mean, make_demo_house(o).fingerprints[i].mean);
+  const SiteData& re = p.sites[2];
+  const DemoCabinetMove move = demo_cabinet_move();
+  // The kitchen's cabinet rectangle is free now, the new one is an obstacle.
+  EXPECT_EQ(re.site.obstacles.size(), house.site.obstacles.size());
+  for (const auto& ob : re.site.obstacles) EXPECT_NE(ob, move.old_rect);
+  EXPECT_NE(std::find(re.site.obstacles.begin(), re.site.obstacles.end(), move.new_rect), re.site.obstacles.end());
+  EXPECT_NE(std::find(house.site.obstacles.begin(), house.site.obstacles.end(), move.old_rect), house.site.obstacles.end());
+  // Three more cells where the cabinet stood (its new place covers no cell centre).
+  EXPECT_EQ(re.fingerprints.size(), house.fingerprints.size() + 3);
+  EXPECT_TRUE(re.walks.empty());
+  EXPECT_EQ(re.site.grid_cell_m, house.site.grid_cell_m);
+  EXPECT_NEAR(re.fingerprints[0].timestamp - house.fingerprints[0].timestamp, 30 * 86400.0, 1e-6);
+  // Far from both places the field is the house's, measured with new noise.
+  const Point2 was = move.old_dipole.position, is = move.new_dipole.position;
+  int far = 0, changed = 0;
+  for (const auto& fp : re.fingerprints) {
+    const auto same = std::find_if(house.fingerprints.begin(), house.fingerprints.end(),
+                                   [&](const Fingerprint& h) { return h.position == fp.position; });
+    if (same == house.fingerprints.end()) continue;
+    const double d = value(fp.mean, Component::F) - value(same->mean, Component::F);
+    if (std::min(distance(fp.position, was), distance(fp.position, is)) > 2.0) {
+      ++far;
+      EXPECT_NE(d, 0.0);             // new noise
+      EXPECT_LT(std::abs(d), 0.6);   // 20 samples of 0.5 uT noise, twice
+    } else if (std::abs(d) > 3.0) {
+      ++changed;
+    }
+  }
+  EXPECT_GT(far, 190);   // of 217: all but the cells within 2 m of either place
+  EXPECT_GE(changed, 1);   // the cell beside the cabinet's new place
+  // Without the move only the noise differs, and the obstacles are the house's.
+  const SiteData same = make_demo_resurvey(o, false);
+  EXPECT_EQ(same.site.obstacles, house.site.obstacles);
+  EXPECT_EQ(same.fingerprints.size(), house.fingerprints.size());
+  for (size_t i = 0; i < same.fingerprints.size(); ++i)
+    EXPECT_LT(std::abs(value(same.fingerprints[i].mean, Component::F) - value(house.fingerprints[i].mean, Component::F)), 0.6);
 }

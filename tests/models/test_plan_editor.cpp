@@ -251,7 +251,7 @@ class TestPlanEditor : public QObject {
     QCOMPARE(changedCells, 4);
     p.sites.push_back(moved);
     project_->setProject(p);
-    project_->setCurrentSiteIndex(2);
+    project_->setCurrentSiteIndex(static_cast<int>(p.sites.size()) - 1);
     lodestone::models::HeatmapModel heatmap(project_.get());
     heatmap.setCompareSite(0);
     QVERIFY(heatmap.isDifference());

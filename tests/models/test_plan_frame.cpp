@@ -162,14 +162,14 @@ class TestPlanFrame : public QObject {
     QSignalSpy projectChanged(project_.get(), &ProjectModel::projectChanged);
     QString error;
     QVERIFY2(project_->addSite(QStringLiteral("  First floor "), &error), qPrintable(error));
-    QCOMPARE(project_->siteNames(), (QStringList{"House", "Street", "First floor"}));
-    QCOMPARE(project_->currentSiteIndex(), 2);
+    QCOMPARE(project_->siteNames(), (QStringList{"House", "Street", "House (re-survey)", "First floor"}));
+    QCOMPARE(project_->currentSiteIndex(), 3);
     QVERIFY(project_->currentSite()->fingerprints.empty());
     QVERIFY(projectChanged.count() >= 1);
     QCOMPARE(project_->undoStack()->undoText(), QStringLiteral("Add floor First floor"));
     const auto reopen = [this] { return lodestone::ProjectFile::open(project_->filePath().toStdString()).load(); };
-    QCOMPARE(reopen().sites.size(), size_t(3));
-    QCOMPARE(reopen().sites[2].site.name, std::string("First floor"));
+    QCOMPARE(reopen().sites.size(), size_t(4));
+    QCOMPARE(reopen().sites[3].site.name, std::string("First floor"));
     QCOMPARE(reopen().sites[0].fingerprints.size(), project_->site(0)->fingerprints.size());
 
     // Empty and taken names are refused with a reason, and nothing joins the undo stack.
@@ -179,26 +179,26 @@ class TestPlanFrame : public QObject {
     QVERIFY(!project_->addSite(QStringLiteral("House"), &error));
     QVERIFY(error.contains(QStringLiteral("already a floor called")));
     QCOMPARE(project_->undoStack()->count(), steps);
-    QCOMPARE(project_->siteCount(), 3);
+    QCOMPARE(project_->siteCount(), 4);
 
     // A plan edit on the new floor, then undo both: the floor is gone from memory and file.
     QVERIFY(editor_->setGrid(0.5, {0, 0}));
     project_->undoStack()->undo();
     project_->undoStack()->undo();
-    QCOMPARE(project_->siteNames(), (QStringList{"House", "Street"}));
+    QCOMPARE(project_->siteNames(), (QStringList{"House", "Street", "House (re-survey)"}));
     QCOMPARE(project_->currentSiteIndex(), 0);  // back where the surveyor was
-    QCOMPARE(reopen().sites.size(), size_t(2));
+    QCOMPARE(reopen().sites.size(), size_t(3));
     // Redo: the same floor, and its grid edit, come back.
     project_->undoStack()->redo();
-    QCOMPARE(project_->siteCount(), 3);
-    QCOMPARE(project_->currentSiteIndex(), 2);
+    QCOMPARE(project_->siteCount(), 4);
+    QCOMPARE(project_->currentSiteIndex(), 3);
     QCOMPARE(project_->currentSite()->site.grid_cell_m, 1.0);
     project_->undoStack()->redo();
     QCOMPARE(project_->currentSite()->site.grid_cell_m, 0.5);
     const lodestone::Project onDisk = reopen();
-    QCOMPARE(onDisk.sites.size(), size_t(3));
-    QCOMPARE(onDisk.sites[2].site.name, std::string("First floor"));
-    QCOMPARE(onDisk.sites[2].site.grid_cell_m, 0.5);
+    QCOMPARE(onDisk.sites.size(), size_t(4));
+    QCOMPARE(onDisk.sites[3].site.name, std::string("First floor"));
+    QCOMPARE(onDisk.sites[3].site.grid_cell_m, 0.5);
   }
 
   void firstFloorOfAnEmptyProject() {

@@ -25,7 +25,7 @@ class TestProjectModel : public QObject {
     QCOMPARE(about.count(), 1);
     QCOMPARE(site.count(), 1);
     QCOMPARE(project.count(), 1);
-    QCOMPARE(model.siteNames(), (QStringList{"House", "Street"}));
+    QCOMPARE(model.siteNames(), (QStringList{"House", "Street", "House (re-survey)"}));
     QCOMPARE(model.currentSiteIndex(), 0);
     QCOMPARE(model.currentSiteName(), QStringLiteral("House"));
     QCOMPARE(model.fingerprintCount(), static_cast<int>(demo.sites[0].fingerprints.size()));
@@ -56,7 +56,7 @@ class TestProjectModel : public QObject {
     QVERIFY(!model.loadFile(QStringLiteral("/nonexistent/dir/house.lodestone"), &error));
     QVERIFY2(!error.isEmpty(), "a failed load must say why");
     QCOMPARE(project.count(), 0);
-    QCOMPARE(model.siteCount(), 2);
+    QCOMPARE(model.siteCount(), 3);
   }
 
   void garbageFileIsAnErrorNotACrash() {

@@ -4,19 +4,28 @@
 
 namespace lodestone {
 
+GpMapArea::GpMapArea(const Site& site, const std::vector<Fingerprint>& fps, Component c, const RasterParams& params)
+    : site_(site),
+      params_(params),
+      // Without rooms the surveyed area is where IDW would draw: within its radius of a fingerprint.
+      by_radius_(site.rooms.empty() || !params.mask_to_rooms),
+      near_(fps, c, params.idw_power, params.idw_radius_m) {}
+
+bool GpMapArea::contains(const Point2& p) const {
+  if (masked_out(site_, params_, p)) return false;
+  return !by_radius_ || std::isfinite(near_.value_at(p));
+}
+
 Raster gp_raster(const GpFieldMap& map, const std::vector<Fingerprint>& fps, const Site& site, GpRasterValue what,
                  const RasterParams& params) {
   Raster r = empty_raster(fps, site, params);
-  // Without rooms the surveyed area is where IDW would draw: within its radius of a fingerprint.
-  const bool by_radius = site.rooms.empty() || !params.mask_to_rooms;
-  const IdwInterpolator near(fps, map.component(), params.idw_power, params.idw_radius_m);
+  const GpMapArea area(site, fps, map.component(), params);
   std::vector<Point2> pts;
   std::vector<size_t> index;
   for (int row = 0; row < r.height; ++row)
     for (int col = 0; col < r.width; ++col) {
       const Point2 c = r.centre(col, row);
-      if (masked_out(site, params, c)) continue;
-      if (by_radius && !std::isfinite(near.value_at(c))) continue;
+      if (!area.contains(c)) continue;
       pts.push_back(c);
       index.push_back(static_cast<size_t>(row) * r.width + col);
     }

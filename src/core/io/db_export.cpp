@@ -7,8 +7,10 @@
 #include <cmath>
 #include <numbers>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
+#include "io/csv_writer.h"
 #include "io/file_access.h"
 #include "io/fingerprint_csv.h"
 #include "io/json_writer.h"
@@ -27,6 +29,45 @@ void write_components(JsonWriter& w, const ComponentValues& v) {
   w.begin_object();
   for (int k = 0; k < kComponentCount; ++k) w.key(component_column(static_cast<Component>(k))).value(v[static_cast<std::size_t>(k)]);
   w.end_object();
+}
+
+// The stem of a component's column name ("F" of "F_uT"), for the grid's "<C>_mean_uT" columns.
+std::string component_stem(Component c) {
+  std::string col(component_column(c));
+  return col.substr(0, col.size() - 3);
+}
+
+// RFC 7946 section 6.1 allows foreign members: this one tells readers which frame the coordinates
+// are in, and a site without a geo-reference gets a warning that they are not degrees.
+void write_geojson_frame(JsonWriter& w, const Site& s) {
+  w.key("lodestone").begin_object().key("site").value(s.name);
+  if (s.geo) {
+    w.key("coordinates").value("wgs84");
+  } else {
+    w.key("coordinates").value("site-metres")
+        .key("note").value("Coordinates are site metres [x right, y up] from the site origin, not WGS84 "
+                           "longitude/latitude; set a geo-reference on the site to export lon/lat.");
+  }
+  w.end_object();
+}
+
+void write_geojson_point(JsonWriter& w, const Site& s, const Point2& p) {
+  w.key("geometry").begin_object().key("type").value("Point").key("coordinates").begin_array();
+  if (s.geo) {
+    const LonLat ll = site_to_wgs84(*s.geo, p);
+    w.value(ll.lon_deg).value(ll.lat_deg);
+  } else {
+    w.value(p.x).value(p.y);
+  }
+  w.end_array().end_object();
+}
+
+void write_grid_values(JsonWriter& w, const FieldGrid& g, size_t i) {
+  for (const FieldGridLayer& l : g.layers) {
+    const std::string stem = component_stem(l.component);
+    w.key(stem + "_mean_uT").value(l.mean_ut[i]);
+    w.key(stem + "_sd_uT").value(l.sd_ut[i]);
+  }
 }
 
 void write_polygon(JsonWriter& w, const Polygon& poly) {
@@ -139,27 +180,11 @@ void export_geojson(std::ostream& out, const SiteData& data) {
   JsonWriter w(2);
   w.begin_object();
   w.key("type").value("FeatureCollection");
-  // A foreign member (RFC 7946 section 6.1) telling readers which frame the coordinates are in.
-  w.key("lodestone").begin_object().key("site").value(s.name);
-  if (s.geo) {
-    w.key("coordinates").value("wgs84");
-  } else {
-    w.key("coordinates").value("site-metres")
-        .key("note").value("Coordinates are site metres [x right, y up] from the site origin, not WGS84 "
-                           "longitude/latitude; set a geo-reference on the site to export lon/lat.");
-  }
-  w.end_object();
+  write_geojson_frame(w, s);
   w.key("features").begin_array();
   for (const Fingerprint& fp : data.fingerprints) {
     w.begin_object().key("type").value("Feature");
-    w.key("geometry").begin_object().key("type").value("Point").key("coordinates").begin_array();
-    if (s.geo) {
-      const LonLat ll = site_to_wgs84(*s.geo, fp.position);
-      w.value(ll.lon_deg).value(ll.lat_deg);
-    } else {
-      w.value(fp.position.x).value(fp.position.y);
-    }
-    w.end_array().end_object();
+    write_geojson_point(w, s, fp.position);
     w.key("properties").begin_object().key("id").value(fp.id).key("room").value(fp.room).key("n").value(fp.sample_count);
     for (int k = 0; k < kComponentCount; ++k)
       w.key(component_column(static_cast<Component>(k))).value(fp.mean[static_cast<std::size_t>(k)]);
@@ -168,6 +193,65 @@ void export_geojson(std::ostream& out, const SiteData& data) {
   w.end_array();
   w.end_object();
   out << w.str() << '\n';
+}
+
+void export_grid(std::ostream& out, const Site& site, const FieldGrid& g, ExportFormat format) {
+  for (const FieldGridLayer& l : g.layers)
+    if (l.mean_ut.size() != g.points.size() || l.sd_ut.size() != g.points.size())
+      throw std::logic_error("a grid layer does not have one value per point");
+  if (format == ExportFormat::Csv) {
+    std::vector<std::string> row{"x_m", "y_m"};
+    for (const FieldGridLayer& l : g.layers) {
+      row.push_back(component_stem(l.component) + "_mean_uT");
+      row.push_back(component_stem(l.component) + "_sd_uT");
+    }
+    write_csv_row(out, row);
+    for (size_t i = 0; i < g.points.size(); ++i) {
+      row = {csv_number(g.points[i].x), csv_number(g.points[i].y)};
+      for (const FieldGridLayer& l : g.layers) {
+        row.push_back(csv_number(l.mean_ut[i]));
+        row.push_back(csv_number(l.sd_ut[i]));
+      }
+      write_csv_row(out, row);
+    }
+    return;
+  }
+  JsonWriter w(2);
+  w.begin_object();
+  if (format == ExportFormat::Json) {
+    w.key("format").value("lodestone-field-grid");
+    w.key("version").value(1);
+    w.key("site").value(site.name);
+    w.key("spacing_m").value(g.spacing_m);
+    w.key("components").begin_array();
+    for (const FieldGridLayer& l : g.layers) w.value(component_stem(l.component));
+    w.end_array();
+    w.key("points").begin_array();
+    for (size_t i = 0; i < g.points.size(); ++i) {
+      w.begin_object().key("x").value(g.points[i].x).key("y").value(g.points[i].y);
+      write_grid_values(w, g, i);
+      w.end_object();
+    }
+    w.end_array();
+  } else {
+    w.key("type").value("FeatureCollection");
+    write_geojson_frame(w, site);
+    w.key("features").begin_array();
+    for (size_t i = 0; i < g.points.size(); ++i) {
+      w.begin_object().key("type").value("Feature");
+      write_geojson_point(w, site, g.points[i]);
+      w.key("properties").begin_object().key("x_m").value(g.points[i].x).key("y_m").value(g.points[i].y);
+      write_grid_values(w, g, i);
+      w.end_object().end_object();
+    }
+    w.end_array();
+  }
+  w.end_object();
+  out << w.str() << '\n';
+}
+
+void export_grid(const std::filesystem::path& path, const Site& site, const FieldGrid& grid, ExportFormat format) {
+  write_file_atomically(path, [&](std::ostream& out) { export_grid(out, site, grid, format); });
 }
 
 void export_site(std::ostream& out, const SiteData& site, ExportFormat format) {

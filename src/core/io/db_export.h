@@ -7,6 +7,7 @@
 #include <optional>
 #include <string_view>
 
+#include "field/field_grid.h"
 #include "survey/project.h"
 
 namespace lodestone {
@@ -39,6 +40,16 @@ void export_geojson(std::ostream& out, const SiteData& site);
 void export_site(std::ostream& out, const SiteData& site, ExportFormat format);
 // Writes a temp file beside `path` and renames it over `path` (never a half-written export).
 void export_site(const std::filesystem::path& path, const SiteData& site, ExportFormat format);
+
+// A field map on grid points (export --grid): per point x, y and, for each layer, its mean and sd
+// under the names "<C>_mean_uT" and "<C>_sd_uT" (C: F, V (tilt-compensated Z), H, ... as in the
+// fingerprint CSV's columns).
+//   csv:     x_m, y_m, F_mean_uT, F_sd_uT, ...; one row per point.
+//   json:    {"format": "lodestone-field-grid", "version": 1, "site", "spacing_m", "components": ["F", ..],
+//             "points": [{"x", "y", "F_mean_uT", "F_sd_uT", ..}]}
+//   geojson: a FeatureCollection of Points with those properties, coordinates as export_geojson.
+void export_grid(std::ostream& out, const Site& site, const FieldGrid& grid, ExportFormat format);
+void export_grid(const std::filesystem::path& path, const Site& site, const FieldGrid& grid, ExportFormat format);
 
 struct LonLat {
   double lon_deg = 0.0;

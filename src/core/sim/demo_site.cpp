@@ -4,9 +4,9 @@
 #include "sim/demo_site.h"
 
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <random>
-
 
 namespace lodestone {
 
@@ -106,10 +106,12 @@ RawSample noisy_sample(const Vec3& field_world, double heading_rad, double t, st
   return s;
 }
 
-std::vector<Fingerprint> survey_grid(const DemoField& field, const Site& site, const DemoOptions& o,
-                                     std::mt19937_64& rng) {
+constexpr double kSurveyEpoch = 1767225600.0;   // 2026-01-01 00:00 UTC: a fixed, reproducible survey day
+constexpr double kResurveyEpoch = kSurveyEpoch + 30 * 86400.0;   // a month later
+
+std::vector<Fingerprint> survey_grid(const std::function<Vec3(const Point2&)>& field, const Site& site,
+                                     const DemoOptions& o, std::mt19937_64& rng, double epoch) {
   std::vector<Fingerprint> fps;
-  const double epoch = 1767225600.0;  // 2026-01-01 00:00 UTC: a fixed, reproducible survey day
   const double heading = std::numbers::pi / 2;  // the surveyor always faces +y: X' = x, Y' = y
   for (const Point2& p : grid_points(site)) {
     Fingerprint fp;
@@ -117,7 +119,7 @@ std::vector<Fingerprint> survey_grid(const DemoField& field, const Site& site, c
     fp.room = site.rooms[static_cast<size_t>(site.room_at(p))].name;
     fp.sensor_id = "sim:demo";
     fp.timestamp = epoch + 30.0 * static_cast<double>(fps.size());
-    const Vec3 b = field.field_at(p);
+    const Vec3 b = field(p);
     for (int k = 0; k < o.samples_per_cell; ++k)
       fp.samples.push_back(noisy_sample(b, heading, fp.timestamp + 0.1 * k, rng, o.noise_ut));
     summarize_samples(fp);
@@ -170,12 +172,44 @@ SiteData make_demo_house(const DemoOptions& o) {
   sd.site = house_site(o.cell_m);
   DemoField field(o.seed);
   std::mt19937_64 rng(o.seed * 7919 + 1);
-  sd.fingerprints = survey_grid(field, sd.site, o, rng);
+  sd.fingerprints = survey_grid([&field](const Point2& p) { return field.field_at(p); }, sd.site, o, rng, kSurveyEpoch);
   for (int w = 0; w < o.walk_count; ++w) {
     sd.walks.push_back(make_demo_walk(field, sd.site, o.seed + 100 + static_cast<std::uint64_t>(w), o.walk_rate_hz,
                                       o.noise_ut));
     sd.walks.back().name = "Demo walk " + std::to_string(w + 1);
   }
+  return sd;
+}
+
+DemoCabinetMove demo_cabinet_move() {
+  DemoCabinetMove m;
+  m.old_rect = rect_poly(11, 8, 14, 9);   // the kitchen's obstacle of house_site()
+  m.new_rect = rect_poly(3, 4.55, 4, 5.05);
+  // Soft steel takes its moment from the Earth's field: about 5 A m^2 along it, its centre just
+  // below the sensor plane (a cabinet standing on the floor, the sensor held at chest height).
+  const Vec3 m_earth = 5.0 * DemoField::earth_field().normalized();
+  m.old_dipole = {{12.5, 8.5}, -0.4, m_earth};
+  m.new_dipole = {{3.5, 4.8}, -0.4, m_earth};
+  return m;
+}
+
+SiteData make_demo_resurvey(const DemoOptions& o, bool cabinet_moved) {
+  SiteData sd;
+  sd.site = house_site(o.cell_m);
+  sd.site.name = "House (re-survey)";
+  const DemoField field(o.seed);
+  const DemoCabinetMove move = demo_cabinet_move();
+  if (cabinet_moved) {
+    for (auto& ob : sd.site.obstacles)
+      if (ob == move.old_rect) ob = move.new_rect;
+  }
+  std::mt19937_64 rng(o.seed * 7919 + 5);
+  const auto resurveyed = [&](const Point2& p) -> Vec3 {
+    const Vec3 b = field.field_at(p);
+    if (!cabinet_moved) return b;
+    return b - dipole_field(move.old_dipole, p) + dipole_field(move.new_dipole, p);
+  };
+  sd.fingerprints = survey_grid(resurveyed, sd.site, o, rng, kResurveyEpoch);
   return sd;
 }
 
@@ -241,6 +275,7 @@ Project make_demo_project(const DemoOptions& o) {
     street.fingerprints.push_back(std::move(fp));
   }
   p.sites.push_back(std::move(street));
+  p.sites.push_back(make_demo_resurvey(o));
   return p;
 }
 
