@@ -8,6 +8,7 @@
 
 #include "io/file_access.h"
 #include "io/project_calibrations.h"
+#include "io/project_gp_cache.h"
 #include "io/project_lock.h"
 #include "io/project_rows.h"
 #include "io/project_schema.h"
@@ -287,6 +288,22 @@ void ProjectFile::set_project_name(const std::string& name) {
   SqliteTransaction tx(impl_->db);
   SqliteStatement st = impl_->db.prepare("UPDATE meta SET value = ?1 WHERE key = 'project_name'");
   st.bind(1, name).run();
+  tx.commit();
+}
+
+std::optional<GpHyper> ProjectFile::cached_gp_hyper(const std::string& site_name, Component c,
+                                                    std::uint64_t input_hash) const {
+  ProjectRowWriter rows(impl_->db);
+  const std::optional<std::int64_t> id = rows.find_site_id(site_name);
+  if (!id) return std::nullopt;
+  return read_gp_hyper(impl_->db, *id, c, input_hash);
+}
+
+void ProjectFile::store_gp_hyper(const std::string& site_name, Component c, std::uint64_t input_hash,
+                                 const GpHyper& hyper) {
+  SqliteTransaction tx(impl_->db);
+  ProjectRowWriter rows(impl_->db);
+  write_gp_hyper(impl_->db, require_site(rows, impl_->db, site_name), c, input_hash, hyper);
   tx.commit();
 }
 

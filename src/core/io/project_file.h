@@ -5,8 +5,11 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "field/field_components.h"
+#include "gpmap/gp_model.h"
 #include "io/io_error.h"
 #include "io/project_lock.h"
 #include "survey/project.h"
@@ -77,6 +80,13 @@ class ProjectFile {
   void save_calibration(CalibrationRecord& record);
 
   void set_project_name(const std::string& name);
+
+  // The GP map cache (io/project_gp_cache.h): the hyper-parameters fitted to the named site's
+  // component c from inputs with hash input_hash (gpmap/gp_site_map.h gp_input_hash), or nullopt
+  // when none are stored for those inputs. store_gp_hyper replaces the site's entry for c; IoError
+  // Write when there is no such site.
+  std::optional<GpHyper> cached_gp_hyper(const std::string& site_name, Component c, std::uint64_t input_hash) const;
+  void store_gp_hyper(const std::string& site_name, Component c, std::uint64_t input_hash, const GpHyper& hyper);
 
  private:
   struct Impl;

@@ -13,6 +13,7 @@ target_sources(lodestone_core PRIVATE
   io/project_file.cpp
   io/project_lock.cpp
   io/project_calibrations.cpp
+  io/project_gp_cache.cpp
   io/fingerprint_csv.cpp
   io/walk_csv.cpp
   io/raw_log.cpp

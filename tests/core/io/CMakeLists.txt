@@ -4,6 +4,7 @@ lodestone_gtest(test_core_io
   test_csv.cpp
   test_project_file.cpp
   test_project_frame.cpp
+  test_project_gp_cache.cpp
   test_walk_csv.cpp
   test_ilc_import.cpp
   test_db_export.cpp
