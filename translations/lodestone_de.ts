@@ -356,12 +356,6 @@ Selbst einschließen: Er bleibt enthalten, wie in den Machbarkeitstests des Arti
         <translation>Interpoliert (IDW)</translation>
     </message>
     <message>
-        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
-Interpolated: inverse-distance weighting, never extrapolated past 2 m.</source>
-        <translation>Zellen: Jeder Fingerabdruck füllt seine Rasterzelle (Artikel, Abbildung 7).
-Interpoliert: inverse Distanzgewichtung, nie über 2 m hinaus extrapoliert.</translation>
-    </message>
-    <message>
         <source>Auto range</source>
         <translation>Automatischer Bereich</translation>
     </message>
@@ -480,6 +474,47 @@ Interpoliert: inverse Distanzgewichtung, nie über 2 m hinaus extrapoliert.</tra
     <message>
         <source> — %1 = %2 %3</source>
         <translation> — %1 = %2 %3</translation>
+    </message>
+    <message>
+        <source>Gaussian process</source>
+        <translation>Gauß-Prozess</translation>
+    </message>
+    <message>
+        <source>Gaussian process: uncertainty (sd)</source>
+        <translation>Gauß-Prozess: Unsicherheit (SD)</translation>
+    </message>
+    <message>
+        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
+Interpolated: inverse-distance weighting, never extrapolated past 2 m.
+Gaussian process: the field predicted between the fingerprints, with its
+uncertainty: the sd view shows where the map is weak and needs more cells.</source>
+        <translation>Zellen: jeder Fingerabdruck füllt seine Rasterzelle (Artikel, Abbildung 7).
+Interpoliert: inverse Distanzgewichtung, nie über 2 m hinaus extrapoliert.
+Gauß-Prozess: das zwischen den Fingerabdrücken vorhergesagte Feld mit seiner
+Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen braucht.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n changed region(s) circled: fingerprints the other survey&apos;s map does not explain (|z| &gt; %1)</source>
+        <translation>
+            <numerusform>%n veränderter Bereich eingekreist: Fingerabdrücke, die die Karte der anderen Erfassung nicht erklärt (|z| &gt; %1)</numerusform>
+            <numerusform>%n veränderte Bereiche eingekreist: Fingerabdrücke, die die Karte der anderen Erfassung nicht erklärt (|z| &gt; %1)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>difference of the Gaussian-process maps</source>
+        <translation>Differenz der Gauß-Prozess-Karten</translation>
+    </message>
+    <message>
+        <source>Gaussian-process uncertainty</source>
+        <translation>Unsicherheit des Gauß-Prozesses</translation>
+    </message>
+    <message>
+        <source>Gaussian-process map</source>
+        <translation>Gauß-Prozess-Karte</translation>
+    </message>
+    <message>
+        <source> — sd of %1 = %2 %3</source>
+        <translation> — SD von %1 = %2 %3</translation>
     </message>
 </context>
 <context>
@@ -1112,6 +1147,10 @@ Interpoliert: inverse Distanzgewichtung, nie über 2 m hinaus extrapoliert.</tra
     <message>
         <source>✓ The reading fits the map: best match within %1 σ.</source>
         <translation>✓ Die Messung passt zur Karte: beste Übereinstimmung innerhalb von %1 σ.</translation>
+    </message>
+    <message>
+        <source>⚠ Outside the map&apos;s band: F differs from the Gaussian-process map at the best match by %1 sd. Has the room changed since the survey, or does the sensor have an offset?</source>
+        <translation>⚠ Außerhalb des Bands der Karte: F weicht an der besten Übereinstimmung um %1 SD von der Gauß-Prozess-Karte ab. Hat sich der Raum seit der Erfassung verändert, oder hat der Sensor einen Offset?</translation>
     </message>
 </context>
 <context>
@@ -2536,6 +2575,56 @@ Noch nicht erfasst.</translation>
             <numerusform>%n Begehungen für diesen Standort gespeichert.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Map confidence</source>
+        <translation>Kartenvertrauen</translation>
+    </message>
+    <message>
+        <source>From the Gaussian-process map of F: the share of the walkable cells where the map&apos;s
+predicted sd is at or below the target, and the cells that would help it most.</source>
+        <translation>Aus der Gauß-Prozess-Karte von F: der Anteil begehbarer Zellen, in denen die vorhergesagte SD
+der Karte höchstens dem Ziel entspricht, und die Zellen, die ihr am meisten helfen würden.</translation>
+    </message>
+    <message>
+        <source>How well the map must know the field (predicted sd) for a cell to count as known</source>
+        <translation>Wie genau die Karte das Feld kennen muss (vorhergesagte SD), damit eine Zelle als bekannt gilt</translation>
+    </message>
+    <message>
+        <source>Show next cells</source>
+        <translation>Nächste Zellen zeigen</translation>
+    </message>
+    <message>
+        <source>Ring the cells where a capture would reduce the map&apos;s uncertainty most,
+numbered best first and at least 1 m apart; follow them or not</source>
+        <translation>Die Zellen einkreisen, in denen eine Messung die Unsicherheit der Karte am stärksten senkt,
+beste zuerst nummeriert und mindestens 1 m voneinander entfernt; ihnen folgen oder nicht</translation>
+    </message>
+    <message>
+        <source>Target sd:</source>
+        <translation>Ziel-SD:</translation>
+    </message>
+    <message>
+        <source>%1 (x %2, y %3 m)</source>
+        <translation>%1 (x %2, y %3 m)</translation>
+    </message>
+    <message>
+        <source>cell</source>
+        <translation>Zelle</translation>
+    </message>
+    <message>
+        <source>%1. %2, sd %3 %4</source>
+        <translation>%1. %2, SD %3 %4</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Next cells to measure:
+%1</source>
+        <translation>Als Nächstes zu messende Zellen:
+%1</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::core</name>
@@ -3156,6 +3245,13 @@ Noch nicht erfasst.</translation>
     </message>
 </context>
 <context>
+    <name>lodestone::models::GpMapStore</name>
+    <message>
+        <source>No site is open.</source>
+        <translation>Es ist kein Standort geöffnet.</translation>
+    </message>
+</context>
+<context>
     <name>lodestone::models::HeatmapModel</name>
     <message>
         <source>Δ%1 [%2]</source>
@@ -3176,6 +3272,14 @@ Noch nicht erfasst.</translation>
     <message>
         <source>No grid cell was measured in both surveys.</source>
         <translation>Keine Rasterzelle wurde in beiden Vermessungen gemessen.</translation>
+    </message>
+    <message>
+        <source>sd of %1 [%2]</source>
+        <translation>SD von %1 [%2]</translation>
+    </message>
+    <message>
+        <source>No Gaussian-process map: %1</source>
+        <translation>Keine Gauß-Prozess-Karte: %1</translation>
     </message>
 </context>
 <context>
@@ -3222,6 +3326,10 @@ Noch nicht erfasst.</translation>
     <message>
         <source>Sample not localized: %1.</source>
         <translation>Messwert nicht lokalisiert: %1.</translation>
+    </message>
+    <message>
+        <source>Outside the map&apos;s band: for %1 s or longer, the reading&apos;s F differs from the Gaussian-process map at the best match by more than %2 times the sd the map expects of a reading there. The map predicts a reading within 3 sd with probability 99.7 %; beyond it the field has changed since the survey (moved furniture, new steel) or the sensor has an offset.</source>
+        <translation>Außerhalb des Bands der Karte: %1 s oder länger weicht das F der Messung an der besten Übereinstimmung um mehr als das %2-Fache der SD, die die Karte dort von einer Messung erwartet, von der Gauß-Prozess-Karte ab. Die Karte sagt eine Messung innerhalb von 3 SD mit Wahrscheinlichkeit 99,7 % voraus; darüber hinaus hat sich das Feld seit der Erfassung verändert (verschobene Möbel, neuer Stahl) oder der Sensor hat einen Offset.</translation>
     </message>
 </context>
 <context>
@@ -3657,6 +3765,21 @@ Noch nicht erfasst.</translation>
     <message>
         <source>The stored calibration of %1 cannot be used: %2</source>
         <translation>Die gespeicherte Kalibrierung von %1 kann nicht verwendet werden: %2</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::models::SurveyGuidanceModel</name>
+    <message>
+        <source>No walkable cells: draw the rooms on the floor plan first.</source>
+        <translation>Keine begehbaren Zellen: zeichnen Sie zuerst die Räume in den Grundriss.</translation>
+    </message>
+    <message>
+        <source>%1 % of the walkable area known to %2 %3</source>
+        <translation>%1 % der begehbaren Fläche auf %2 %3 bekannt</translation>
+    </message>
+    <message>
+        <source>The map confidence appears after the first 3 cells (%1).</source>
+        <translation>Das Kartenvertrauen erscheint nach den ersten 3 Zellen (%1).</translation>
     </message>
 </context>
 <context>

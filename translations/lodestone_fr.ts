@@ -356,12 +356,6 @@ Inclure le point testé&#xa0;: elle y reste, comme dans les tests de faisabilit�
         <translation>Interpolé (IDW)</translation>
     </message>
     <message>
-        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
-Interpolated: inverse-distance weighting, never extrapolated past 2 m.</source>
-        <translation>Cellules&#xa0;: chaque empreinte remplit sa cellule de la grille (article, figure 7).
-Interpolé&#xa0;: pondération par l&apos;inverse de la distance, jamais extrapolée au-delà de 2 m.</translation>
-    </message>
-    <message>
         <source>Auto range</source>
         <translation>Plage auto</translation>
     </message>
@@ -480,6 +474,47 @@ Interpolé&#xa0;: pondération par l&apos;inverse de la distance, jamais extrapo
     <message>
         <source> — %1 = %2 %3</source>
         <translation> — %1 = %2 %3</translation>
+    </message>
+    <message>
+        <source>Gaussian process</source>
+        <translation>Processus gaussien</translation>
+    </message>
+    <message>
+        <source>Gaussian process: uncertainty (sd)</source>
+        <translation>Processus gaussien : incertitude (écart-type)</translation>
+    </message>
+    <message>
+        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
+Interpolated: inverse-distance weighting, never extrapolated past 2 m.
+Gaussian process: the field predicted between the fingerprints, with its
+uncertainty: the sd view shows where the map is weak and needs more cells.</source>
+        <translation>Cellules : chaque empreinte remplit sa cellule de grille (article, figure 7).
+Interpolée : pondération par l&apos;inverse de la distance, jamais extrapolée au-delà de 2 m.
+Processus gaussien : le champ prédit entre les empreintes, avec son
+incertitude : la vue écart-type montre où la carte est faible et demande plus de cellules.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n changed region(s) circled: fingerprints the other survey&apos;s map does not explain (|z| &gt; %1)</source>
+        <translation>
+            <numerusform>%n zone modifiée entourée : empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
+            <numerusform>%n zones modifiées entourées : empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>difference of the Gaussian-process maps</source>
+        <translation>différence des cartes par processus gaussien</translation>
+    </message>
+    <message>
+        <source>Gaussian-process uncertainty</source>
+        <translation>incertitude du processus gaussien</translation>
+    </message>
+    <message>
+        <source>Gaussian-process map</source>
+        <translation>carte par processus gaussien</translation>
+    </message>
+    <message>
+        <source> — sd of %1 = %2 %3</source>
+        <translation> — écart-type de %1 = %2 %3</translation>
     </message>
 </context>
 <context>
@@ -1112,6 +1147,10 @@ Interpolé&#xa0;: pondération par l&apos;inverse de la distance, jamais extrapo
     <message>
         <source>✓ The reading fits the map: best match within %1 σ.</source>
         <translation>✓ La mesure concorde avec la carte&#xa0;: meilleure correspondance à moins de %1 σ.</translation>
+    </message>
+    <message>
+        <source>⚠ Outside the map&apos;s band: F differs from the Gaussian-process map at the best match by %1 sd. Has the room changed since the survey, or does the sensor have an offset?</source>
+        <translation>⚠ Hors de la bande de la carte : F s&apos;écarte de la carte par processus gaussien de %1 écarts-types au meilleur appariement. La pièce a-t-elle changé depuis le relevé, ou le capteur a-t-il un décalage ?</translation>
     </message>
 </context>
 <context>
@@ -2536,6 +2575,56 @@ Pas encore acquise.</translation>
             <numerusform>%n parcours enregistrés pour ce site.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Map confidence</source>
+        <translation>Confiance de la carte</translation>
+    </message>
+    <message>
+        <source>From the Gaussian-process map of F: the share of the walkable cells where the map&apos;s
+predicted sd is at or below the target, and the cells that would help it most.</source>
+        <translation>D&apos;après la carte de F par processus gaussien : la part des cellules accessibles où l&apos;écart-type
+prédit de la carte est au plus la cible, et les cellules qui l&apos;aideraient le plus.</translation>
+    </message>
+    <message>
+        <source>How well the map must know the field (predicted sd) for a cell to count as known</source>
+        <translation>Avec quelle précision la carte doit connaître le champ (écart-type prédit) pour qu&apos;une cellule compte comme connue</translation>
+    </message>
+    <message>
+        <source>Show next cells</source>
+        <translation>Montrer les cellules suivantes</translation>
+    </message>
+    <message>
+        <source>Ring the cells where a capture would reduce the map&apos;s uncertainty most,
+numbered best first and at least 1 m apart; follow them or not</source>
+        <translation>Entourer les cellules où une mesure réduirait le plus l&apos;incertitude de la carte,
+numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m ; à suivre ou non</translation>
+    </message>
+    <message>
+        <source>Target sd:</source>
+        <translation>Écart-type cible :</translation>
+    </message>
+    <message>
+        <source>%1 (x %2, y %3 m)</source>
+        <translation>%1 (x %2, y %3 m)</translation>
+    </message>
+    <message>
+        <source>cell</source>
+        <translation>cellule</translation>
+    </message>
+    <message>
+        <source>%1. %2, sd %3 %4</source>
+        <translation>%1. %2, écart-type %3 %4</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Next cells to measure:
+%1</source>
+        <translation>Prochaines cellules à mesurer :
+%1</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::core</name>
@@ -3156,6 +3245,13 @@ Pas encore acquise.</translation>
     </message>
 </context>
 <context>
+    <name>lodestone::models::GpMapStore</name>
+    <message>
+        <source>No site is open.</source>
+        <translation>Aucun site n&apos;est ouvert.</translation>
+    </message>
+</context>
+<context>
     <name>lodestone::models::HeatmapModel</name>
     <message>
         <source>Δ%1 [%2]</source>
@@ -3176,6 +3272,14 @@ Pas encore acquise.</translation>
     <message>
         <source>No grid cell was measured in both surveys.</source>
         <translation>Aucune cellule de la grille n&apos;a été mesurée dans les deux relevés.</translation>
+    </message>
+    <message>
+        <source>sd of %1 [%2]</source>
+        <translation>écart-type de %1 [%2]</translation>
+    </message>
+    <message>
+        <source>No Gaussian-process map: %1</source>
+        <translation>Pas de carte par processus gaussien : %1</translation>
     </message>
 </context>
 <context>
@@ -3222,6 +3326,10 @@ Pas encore acquise.</translation>
     <message>
         <source>Sample not localized: %1.</source>
         <translation>Échantillon non localisé&#xa0;: %1.</translation>
+    </message>
+    <message>
+        <source>Outside the map&apos;s band: for %1 s or longer, the reading&apos;s F differs from the Gaussian-process map at the best match by more than %2 times the sd the map expects of a reading there. The map predicts a reading within 3 sd with probability 99.7 %; beyond it the field has changed since the survey (moved furniture, new steel) or the sensor has an offset.</source>
+        <translation>Hors de la bande de la carte : pendant %1 s ou plus, le F de la mesure s&apos;écarte de la carte par processus gaussien, au meilleur appariement, de plus de %2 fois l&apos;écart-type que la carte attend d&apos;une mesure à cet endroit. La carte prédit une mesure à moins de 3 écarts-types avec une probabilité de 99,7 % ; au-delà, le champ a changé depuis le relevé (meubles déplacés, nouvel acier) ou le capteur a un décalage.</translation>
     </message>
 </context>
 <context>
@@ -3657,6 +3765,21 @@ Pas encore acquise.</translation>
     <message>
         <source>The stored calibration of %1 cannot be used: %2</source>
         <translation>L&apos;étalonnage enregistré de %1 ne peut pas être utilisé&#xa0;: %2</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::models::SurveyGuidanceModel</name>
+    <message>
+        <source>No walkable cells: draw the rooms on the floor plan first.</source>
+        <translation>Aucune cellule accessible : dessinez d&apos;abord les pièces sur le plan d&apos;étage.</translation>
+    </message>
+    <message>
+        <source>%1 % of the walkable area known to %2 %3</source>
+        <translation>%1 % de la surface accessible connue à %2 %3 près</translation>
+    </message>
+    <message>
+        <source>The map confidence appears after the first 3 cells (%1).</source>
+        <translation>La confiance de la carte apparaît après les 3 premières cellules (%1).</translation>
     </message>
 </context>
 <context>

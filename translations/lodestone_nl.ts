@@ -356,12 +356,6 @@ Zelf meenemen: hij blijft erin, zoals in de haalbaarheidstests van het artikel.<
         <translation>Geïnterpoleerd (IDW)</translation>
     </message>
     <message>
-        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
-Interpolated: inverse-distance weighting, never extrapolated past 2 m.</source>
-        <translation>Cellen: elke vingerafdruk vult zijn rastercel (artikel, figuur 7).
-Geïnterpoleerd: inverse-afstandsweging, nooit verder dan 2 m geëxtrapoleerd.</translation>
-    </message>
-    <message>
         <source>Auto range</source>
         <translation>Automatisch bereik</translation>
     </message>
@@ -480,6 +474,47 @@ Geïnterpoleerd: inverse-afstandsweging, nooit verder dan 2 m geëxtrapoleerd.</
     <message>
         <source> — %1 = %2 %3</source>
         <translation> — %1 = %2 %3</translation>
+    </message>
+    <message>
+        <source>Gaussian process</source>
+        <translation>Gaussisch proces</translation>
+    </message>
+    <message>
+        <source>Gaussian process: uncertainty (sd)</source>
+        <translation>Gaussisch proces: onzekerheid (sd)</translation>
+    </message>
+    <message>
+        <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
+Interpolated: inverse-distance weighting, never extrapolated past 2 m.
+Gaussian process: the field predicted between the fingerprints, with its
+uncertainty: the sd view shows where the map is weak and needs more cells.</source>
+        <translation>Cellen: elke vingerafdruk vult zijn rastercel (artikel, figuur 7).
+Geïnterpoleerd: weging naar omgekeerde afstand, nooit verder dan 2 m geëxtrapoleerd.
+Gaussisch proces: het veld voorspeld tussen de vingerafdrukken, met zijn
+onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig heeft.</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n changed region(s) circled: fingerprints the other survey&apos;s map does not explain (|z| &gt; %1)</source>
+        <translation>
+            <numerusform>%n veranderd gebied omcirkeld: vingerafdrukken die de kaart van de andere opname niet verklaart (|z| &gt; %1)</numerusform>
+            <numerusform>%n veranderde gebieden omcirkeld: vingerafdrukken die de kaart van de andere opname niet verklaart (|z| &gt; %1)</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>difference of the Gaussian-process maps</source>
+        <translation>verschil van de Gaussisch-proceskaarten</translation>
+    </message>
+    <message>
+        <source>Gaussian-process uncertainty</source>
+        <translation>onzekerheid van het Gaussisch proces</translation>
+    </message>
+    <message>
+        <source>Gaussian-process map</source>
+        <translation>Gaussisch-proceskaart</translation>
+    </message>
+    <message>
+        <source> — sd of %1 = %2 %3</source>
+        <translation> — sd van %1 = %2 %3</translation>
     </message>
 </context>
 <context>
@@ -1112,6 +1147,10 @@ Geïnterpoleerd: inverse-afstandsweging, nooit verder dan 2 m geëxtrapoleerd.</
     <message>
         <source>✓ The reading fits the map: best match within %1 σ.</source>
         <translation>✓ De meetwaarde past bij de kaart: beste overeenkomst binnen %1 σ.</translation>
+    </message>
+    <message>
+        <source>⚠ Outside the map&apos;s band: F differs from the Gaussian-process map at the best match by %1 sd. Has the room changed since the survey, or does the sensor have an offset?</source>
+        <translation>⚠ Buiten de band van de kaart: F wijkt bij de beste overeenkomst %1 sd af van de Gaussisch-proceskaart. Is de ruimte sinds de opname veranderd, of heeft de sensor een offset?</translation>
     </message>
 </context>
 <context>
@@ -2536,6 +2575,56 @@ Nog niet vastgelegd.</translation>
             <numerusform>%n meetlopen opgeslagen voor deze locatie.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Map confidence</source>
+        <translation>Kaartbetrouwbaarheid</translation>
+    </message>
+    <message>
+        <source>From the Gaussian-process map of F: the share of the walkable cells where the map&apos;s
+predicted sd is at or below the target, and the cells that would help it most.</source>
+        <translation>Uit de Gaussisch-proceskaart van F: het aandeel beloopbare cellen waar de voorspelde sd
+van de kaart op of onder het doel ligt, en de cellen die de kaart het meest zouden helpen.</translation>
+    </message>
+    <message>
+        <source>How well the map must know the field (predicted sd) for a cell to count as known</source>
+        <translation>Hoe goed de kaart het veld moet kennen (voorspelde sd) om een cel als bekend te tellen</translation>
+    </message>
+    <message>
+        <source>Show next cells</source>
+        <translation>Volgende cellen tonen</translation>
+    </message>
+    <message>
+        <source>Ring the cells where a capture would reduce the map&apos;s uncertainty most,
+numbered best first and at least 1 m apart; follow them or not</source>
+        <translation>Omcirkel de cellen waar een meting de onzekerheid van de kaart het meest verkleint,
+genummerd van best naar minder goed en minstens 1 m uit elkaar; volg ze of niet</translation>
+    </message>
+    <message>
+        <source>Target sd:</source>
+        <translation>Doel-sd:</translation>
+    </message>
+    <message>
+        <source>%1 (x %2, y %3 m)</source>
+        <translation>%1 (x %2, y %3 m)</translation>
+    </message>
+    <message>
+        <source>cell</source>
+        <translation>cel</translation>
+    </message>
+    <message>
+        <source>%1. %2, sd %3 %4</source>
+        <translation>%1. %2, sd %3 %4</translation>
+    </message>
+    <message>
+        <source>%1. %2</source>
+        <translation>%1. %2</translation>
+    </message>
+    <message>
+        <source>Next cells to measure:
+%1</source>
+        <translation>Volgende cellen om te meten:
+%1</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::core</name>
@@ -3156,6 +3245,13 @@ Nog niet vastgelegd.</translation>
     </message>
 </context>
 <context>
+    <name>lodestone::models::GpMapStore</name>
+    <message>
+        <source>No site is open.</source>
+        <translation>Er is geen locatie geopend.</translation>
+    </message>
+</context>
+<context>
     <name>lodestone::models::HeatmapModel</name>
     <message>
         <source>Δ%1 [%2]</source>
@@ -3176,6 +3272,14 @@ Nog niet vastgelegd.</translation>
     <message>
         <source>No grid cell was measured in both surveys.</source>
         <translation>Geen enkele rastercel is in beide opmetingen gemeten.</translation>
+    </message>
+    <message>
+        <source>sd of %1 [%2]</source>
+        <translation>sd van %1 [%2]</translation>
+    </message>
+    <message>
+        <source>No Gaussian-process map: %1</source>
+        <translation>Geen Gaussisch-proceskaart: %1</translation>
     </message>
 </context>
 <context>
@@ -3222,6 +3326,10 @@ Nog niet vastgelegd.</translation>
     <message>
         <source>Sample not localized: %1.</source>
         <translation>Sample niet gelokaliseerd: %1.</translation>
+    </message>
+    <message>
+        <source>Outside the map&apos;s band: for %1 s or longer, the reading&apos;s F differs from the Gaussian-process map at the best match by more than %2 times the sd the map expects of a reading there. The map predicts a reading within 3 sd with probability 99.7 %; beyond it the field has changed since the survey (moved furniture, new steel) or the sensor has an offset.</source>
+        <translation>Buiten de band van de kaart: gedurende %1 s of langer wijkt F van de meting bij de beste overeenkomst meer dan %2 keer de sd die de kaart daar van een meting verwacht af van de Gaussisch-proceskaart. De kaart voorspelt een meting binnen 3 sd met kans 99,7 %; daarbuiten is het veld sinds de opname veranderd (verplaatst meubilair, nieuw staal) of heeft de sensor een offset.</translation>
     </message>
 </context>
 <context>
@@ -3657,6 +3765,21 @@ Nog niet vastgelegd.</translation>
     <message>
         <source>The stored calibration of %1 cannot be used: %2</source>
         <translation>De opgeslagen kalibratie van %1 kan niet worden gebruikt: %2</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::models::SurveyGuidanceModel</name>
+    <message>
+        <source>No walkable cells: draw the rooms on the floor plan first.</source>
+        <translation>Geen beloopbare cellen: teken eerst de ruimtes op de plattegrond.</translation>
+    </message>
+    <message>
+        <source>%1 % of the walkable area known to %2 %3</source>
+        <translation>%1 % van het beloopbare gebied bekend tot op %2 %3</translation>
+    </message>
+    <message>
+        <source>The map confidence appears after the first 3 cells (%1).</source>
+        <translation>De kaartbetrouwbaarheid verschijnt na de eerste 3 cellen (%1).</translation>
     </message>
 </context>
 <context>

@@ -28,6 +28,7 @@ add_library(lodestone_gui STATIC
   sensor_diagnostics_panel.cpp
   survey_page.cpp
   survey_page_boxes.cpp
+  survey_page_guidance.cpp
   survey_cell_layer.cpp
   slam_page.cpp
   slam_map_view.cpp

@@ -139,12 +139,22 @@ QWidget* FloorPlanPage::buildControls() {
 
   mode_ = new QComboBox(bar);
   mode_->setObjectName(QStringLiteral("modeSelector"));
-  mode_->addItem(tr("Cells"), QVariant::fromValue(HeatmapModel::Mode::Cells));
-  mode_->addItem(tr("Interpolated (IDW)"), QVariant::fromValue(HeatmapModel::Mode::Interpolated));
+  // One list for the four maps; the last two are the same Gaussian-process map, its mean or its sd.
+  mode_->addItem(tr("Cells"), 0);
+  mode_->addItem(tr("Interpolated (IDW)"), 1);
+  mode_->addItem(tr("Gaussian process"), 2);
+  mode_->addItem(tr("Gaussian process: uncertainty (sd)"), 3);
   mode_->setToolTip(tr("Cells: each fingerprint fills its grid cell (paper, Figure 7).\n"
-                       "Interpolated: inverse-distance weighting, never extrapolated past 2 m."));
-  connect(mode_, &QComboBox::currentIndexChanged, this,
-          [this](int i) { heatmap_->setMode(mode_->itemData(i).value<HeatmapModel::Mode>()); });
+                       "Interpolated: inverse-distance weighting, never extrapolated past 2 m.\n"
+                       "Gaussian process: the field predicted between the fingerprints, with its\n"
+                       "uncertainty: the sd view shows where the map is weak and needs more cells."));
+  connect(mode_, &QComboBox::currentIndexChanged, this, [this](int i) {
+    const int code = mode_->itemData(i).toInt();
+    heatmap_->setShowUncertainty(code == 3);
+    heatmap_->setMode(code == 0   ? HeatmapModel::Mode::Cells
+                      : code == 1 ? HeatmapModel::Mode::Interpolated
+                                  : HeatmapModel::Mode::GaussianProcess);
+  });
 
   autoRange_ = new QCheckBox(tr("Auto range"), bar);
   autoRange_->setToolTip(tr("Off: a fixed colour scale, to compare sites or surveys"));
@@ -196,10 +206,14 @@ void FloorPlanPage::syncFromModel() {
   {
     const QSignalBlocker b0(component_), b1(autoRange_), b2(min_), b3(max_), b4(reversed_), b5(mode_);
     component_->setCurrentIndex(component_->findData(static_cast<int>(heatmap_->component())));
-    mode_->setCurrentIndex(mode_->findData(QVariant::fromValue(heatmap_->mode())));
+    const int code = heatmap_->mode() == HeatmapModel::Mode::Cells          ? 0
+                     : heatmap_->mode() == HeatmapModel::Mode::Interpolated ? 1
+                     : heatmap_->showUncertainty()                          ? 3
+                                                                            : 2;
+    mode_->setCurrentIndex(mode_->findData(code));
     autoRange_->setChecked(heatmap_->autoRange());
-    min_->setEnabled(!heatmap_->autoRange());
-    max_->setEnabled(!heatmap_->autoRange());
+    min_->setEnabled(!heatmap_->autoRange() && !heatmap_->isUncertainty());
+    max_->setEnabled(!heatmap_->autoRange() && !heatmap_->isUncertainty());
     min_->setValue(heatmap_->rangeMin());
     max_->setValue(heatmap_->rangeMax());
     reversed_->setChecked(heatmap_->reversed());
@@ -211,9 +225,16 @@ void FloorPlanPage::syncFromModel() {
   for (int i = 0; i < kSteps; ++i) ramp << heatmap_->rampColor(static_cast<double>(i) / (kSteps - 1));
   legend_->setRamp(ramp);
   legend_->setMessage(heatmap_->hasData() ? QString() : heatmap_->errorString());
-  threshold_->setEnabled(heatmap_->isDifference());
-  autoRange_->setEnabled(!heatmap_->isDifference());  // a difference map is always centred on 0
-  if (heatmap_->isDifference())
+  // A difference map is always centred on 0; an sd map always runs from 0 to its largest sd.
+  autoRange_->setEnabled(!heatmap_->isDifference() && !heatmap_->isUncertainty());
+  const bool gpDifference = heatmap_->isDifference() && heatmap_->mode() == HeatmapModel::Mode::GaussianProcess;
+  threshold_->setEnabled(heatmap_->isDifference() && !gpDifference);  // regions use |z|, not |delta|
+  if (gpDifference && heatmap_->hasData())
+    diffSummary_->setText(tr("%n changed region(s) circled: fingerprints the other survey's map does not explain "
+                             "(|z| > %1)",
+                             nullptr, static_cast<int>(heatmap_->changeRegions().size()))
+                              .arg(QLocale().toString(HeatmapModel::kChangeZ, 'f', 0)));
+  else if (heatmap_->isDifference())
     diffSummary_->setText(tr("%1 of %2 cells changed by more than %3 %4")
                               .arg(heatmap_->changedCells().size())
                               .arg(heatmap_->comparedCellCount())
@@ -316,9 +337,13 @@ QString FloorPlanPage::exportTitle() const {
   QString what = heatmap_->title();
   if (heatmap_->isDifference())
     what = tr("%1 minus %2").arg(what, project_->siteNames().value(heatmap_->compareSite()));
-  const QString map = heatmap_->isDifference()                           ? tr("difference per cell")
-                      : heatmap_->mode() == HeatmapModel::Mode::Cells ? tr("cell map")
-                                                                         : tr("interpolated (IDW)");
+  const QString map = heatmap_->isDifference() && heatmap_->mode() == HeatmapModel::Mode::GaussianProcess
+                          ? tr("difference of the Gaussian-process maps")
+                      : heatmap_->isDifference()                             ? tr("difference per cell")
+                      : heatmap_->mode() == HeatmapModel::Mode::Cells        ? tr("cell map")
+                      : heatmap_->mode() == HeatmapModel::Mode::Interpolated ? tr("interpolated (IDW)")
+                      : heatmap_->isUncertainty()                            ? tr("Gaussian-process uncertainty")
+                                                                             : tr("Gaussian-process map");
   return tr("%1 \u2014 %2, %3").arg(project_->currentSiteName(), what, map);
 }
 
@@ -341,7 +366,12 @@ void FloorPlanPage::showHover(const QPointF& site) {
   const double v = heatmap_->valueAt(site);
   QString text =
       tr("x %1 m, y %2 m").arg(QLocale().toString(site.x(), 'f', 2)).arg(QLocale().toString(site.y(), 'f', 2));
-  if (std::isfinite(v))
+  if (std::isfinite(v) && heatmap_->isUncertainty())
+    text += tr(" \u2014 sd of %1 = %2 %3")
+                .arg(models::componentLabel(heatmap_->component()))
+                .arg(QLocale().toString(v, 'f', 2))
+                .arg(models::fieldUnit());
+  else if (std::isfinite(v))
     text += tr(" \u2014 %1 = %2 %3")
                 .arg(models::componentLabel(heatmap_->component()))
                 .arg(QLocale().toString(v, 'f', 1))

@@ -176,6 +176,8 @@ void FloorPlanView::updateHeatmap() {
   if (points_) points_->setVisible(points_visible_);
   QPainterPath changedCells;
   for (const QRectF& c : heatmap_->changedCells()) changedCells.addRect(flipped(c));
+  for (const auto& r : heatmap_->changeRegions())
+    changedCells.addEllipse(toScene(r.centre), r.radiusM, r.radiusM);
   changed_->setPath(changedCells);
   heatmap_item_->setPixmap(QPixmap::fromImage(heatmap_->image()));
   const QRectF r = heatmap_->siteRect();

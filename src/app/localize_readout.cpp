@@ -94,7 +94,8 @@ LocalizeReadout::LocalizeReadout(models::LiveLocalizationModel* model, QWidget* 
   fit_->setObjectName(QStringLiteral("offMapWarning"));
   fit_->setWordWrap(true);
   fit_->setMargin(6);
-  fit_->setToolTip(models::LiveLocalizationModel::offMapRule());
+  fit_->setToolTip(models::LiveLocalizationModel::offMapRule() + QStringLiteral("\n\n") +
+                   models::LiveLocalizationModel::bandRule());
   // Four lines always: a word-wrapped label in a scroll area is otherwise squeezed to one.
   fit_->setMinimumHeight(4 * fontMetrics().lineSpacing() + 2 * fit_->margin() + 4);
   fit_->setAlignment(Qt::AlignLeft | Qt::AlignVCenter);
@@ -142,7 +143,7 @@ QWidget* LocalizeReadout::symbolLegend(QWidget* parent) {
 }
 
 QString LocalizeReadout::warningText() const {
-  return model_->snapshot().offMap ? fit_->text() : QString();
+  return model_->snapshot().offMap || model_->snapshot().outOfBand ? fit_->text() : QString();
 }
 
 QString LocalizeReadout::errorText() const { return error_->text() + QStringLiteral("; ") + meanError_->text(); }
@@ -202,6 +203,11 @@ void LocalizeReadout::refresh() {
                      "an uncalibrated sensor, or a changed room?")
                       .arg(QLocale().toString(s.worstDeviation, 'f', 1)));
     fit_->setStyleSheet(QStringLiteral("background: #fde2e1; color: #8a1c1c; border: 1px solid #d9534f;"));
+  } else if (s.outOfBand) {
+    fit_->setText(tr("\u26a0 Outside the map's band: F differs from the Gaussian-process map at the best match "
+                     "by %1 sd. Has the room changed since the survey, or does the sensor have an offset?")
+                      .arg(QLocale().toString(s.bandZ, 'f', 1)));
+    fit_->setStyleSheet(QStringLiteral("background: #fff1dc; color: #7a4100; border: 1px solid #e67e00;"));
   } else {
     fit_->setText(tr("\u2713 The reading fits the map: best match within %1 \u03c3.")
                       .arg(QLocale().toString(s.worstDeviation, 'f', 1)));

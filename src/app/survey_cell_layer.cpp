@@ -1,6 +1,7 @@
 // SurveyCellLayer: painting of cell states, the selection and the walk over the floor plan.
 #include "survey_cell_layer.h"
 
+#include <QFont>
 #include <QPainter>
 #include <QPen>
 
@@ -42,12 +43,19 @@ void SurveyCellLayer::refresh() {
   QRectF b;
   for (int r = 0; r < model_->rowCount(); ++r) b = b.united(cellRect(r));
   for (const QPointF& p : walk_) b = b.united(QRectF(FloorPlanView::toScene(p), QSizeF(0.01, 0.01)));
+  for (const QPointF& p : suggestions_) b = b.united(QRectF(FloorPlanView::toScene(p), QSizeF(0.01, 0.01)));
   bounds_ = b.adjusted(-0.5, -0.5, 0.5, 0.5);
   update();
 }
 
 void SurveyCellLayer::setWalk(const QList<QPointF>& waypoints) {
   walk_ = waypoints;
+  refresh();
+}
+
+void SurveyCellLayer::setSuggestions(const QList<QPointF>& cells) {
+  if (cells == suggestions_) return;
+  suggestions_ = cells;
   refresh();
 }
 
@@ -94,6 +102,26 @@ void SurveyCellLayer::paint(QPainter* painter, const QStyleOptionGraphicsItem*, 
     painter->setPen(cosmetic(QColor(30, 90, 220), 3.0));
     painter->setBrush(Qt::NoBrush);
     painter->drawRect(cellRect(model_->selectedRow()));
+  }
+  // Suggested cells: a dashed ring with the rank inside, sized to the cell so it zooms with it.
+  for (int i = 0; i < suggestions_.size(); ++i) {
+    const QPointF c = FloorPlanView::toScene(suggestions_[i]);
+    const double r = (s > 0 ? s : 1.0) * 0.42;
+    QPen ring = cosmetic(QColor(150, 40, 190), 2.5);
+    ring.setStyle(Qt::DashLine);
+    painter->setPen(ring);
+    painter->setBrush(QColor(150, 40, 190, 40));
+    painter->drawEllipse(c, r, r);
+    QFont f = painter->font();
+    f.setPixelSize(64);  // drawn in a 64-unit box scaled to the ring: text size follows the zoom
+    f.setBold(true);
+    painter->save();
+    painter->translate(c);
+    painter->scale(r / 40.0, r / 40.0);
+    painter->setFont(f);
+    painter->setPen(QColor(110, 20, 150));
+    painter->drawText(QRectF(-40, -40, 80, 80), Qt::AlignCenter, QString::number(i + 1));
+    painter->restore();
   }
   if (!walk_.isEmpty()) {
     QPolygonF line;

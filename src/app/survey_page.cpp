@@ -31,6 +31,7 @@
 #include "simulated_source.h"
 #include "source_manager.h"
 #include "survey_cell_layer.h"
+#include "survey_guidance_model.h"
 #include "survey_model.h"
 #include "survey_walk_model.h"
 
@@ -43,7 +44,8 @@ SurveyPage::SurveyPage(models::ProjectModel* project, models::SourceManager* sou
       plan_(new models::FloorPlanModel(project, this)),
       heatmap_(new models::HeatmapModel(project, this)),
       survey_(new SurveyModel(project, sources, this)),
-      walks_(new models::SurveyWalkModel(project, sources, this)) {
+      walks_(new models::SurveyWalkModel(project, sources, this)),
+      guidance_(new models::SurveyGuidanceModel(project, this)) {
   setObjectName(QStringLiteral("surveyPage"));
   view_ = new FloorPlanView(plan_, heatmap_, this);
   view_->setObjectName(QStringLiteral("surveyView"));
@@ -77,6 +79,7 @@ SurveyPage::SurveyPage(models::ProjectModel* project, models::SourceManager* sou
   connect(project_, &models::ProjectModel::editFailed, this, &SurveyPage::showMessage);
   connect(project_, &models::ProjectModel::fileChanged, this, &SurveyPage::updateFile);
   connect(heatmap_, &models::HeatmapModel::changed, this, &SurveyPage::updateLegend);
+  connect(guidance_, &models::SurveyGuidanceModel::changed, this, &SurveyPage::updateGuidance);
   connect(sources_, &models::SourceManager::stateChanged, this, &SurveyPage::updateSensor);
   connect(sources_, &models::SourceManager::sourceChanged, this, &SurveyPage::updateSensor);
 
@@ -111,6 +114,7 @@ SurveyPage::SurveyPage(models::ProjectModel* project, models::SourceManager* sou
   updateCell();
   updateWalk();
   updateLegend();
+  updateGuidance();
   updateFile();
 }
 
@@ -150,6 +154,7 @@ QWidget* SurveyPage::buildPanel() {
   pv->addWidget(progress_);
   pv->addWidget(timeLeft_);
   v->addWidget(progressBox);
+  v->addWidget(buildGuidanceBox());
 
   warning_ = new QFrame;
   warning_->setObjectName(QStringLiteral("surveyWarning"));

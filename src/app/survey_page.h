@@ -1,7 +1,8 @@
 // SurveyPage: where the surveyor spends the day. The floor plan with the heatmap of what has been
 // captured and the cell states on top; a click on a cell captures it. The side panel shows the
 // sensor, the capture in progress (progress bar and a hold-still cue), the survey's progress and
-// time left, the selected cell (values, note, re-capture, delete), walk mode and undo/redo. Every
+// time left, the map confidence with the next cells to measure (survey guidance from the
+// Gaussian-process map), the selected cell (values, note, re-capture, delete), walk mode and undo/redo. Every
 // edit is committed to the project file when it happens (ProjectModel).
 #pragma once
 
@@ -20,6 +21,7 @@ class FloorPlanModel;
 class HeatmapModel;
 class ProjectModel;
 class SourceManager;
+class SurveyGuidanceModel;
 class SurveyModel;
 class SurveyWalkModel;
 }  // namespace lodestone::models
@@ -38,14 +40,18 @@ class SurveyPage : public QWidget {
 
   models::SurveyModel* survey() const { return survey_; }
   models::SurveyWalkModel* walks() const { return walks_; }
+  models::SurveyGuidanceModel* guidance() const { return guidance_; }
   models::HeatmapModel* heatmap() const { return heatmap_; }
   FloorPlanView* view() const { return view_; }
+  SurveyCellLayer* cellLayer() const { return layer_; }
 
  private:
   QWidget* buildPanel();
   QWidget* buildCaptureBox();
   QWidget* buildCellBox();
   QWidget* buildWalkBox();
+  QWidget* buildGuidanceBox();  // survey_page_guidance.cpp
+  void updateGuidance();
   void onClicked(const QPointF& site);
   void updateSensor();
   void updateProgress();
@@ -61,6 +67,7 @@ class SurveyPage : public QWidget {
   models::HeatmapModel* heatmap_;
   models::SurveyModel* survey_;
   models::SurveyWalkModel* walks_;
+  models::SurveyGuidanceModel* guidance_;
   FloorPlanView* view_;
   SurveyCellLayer* layer_;
   ColorLegend* legend_;
@@ -88,6 +95,11 @@ class SurveyPage : public QWidget {
   QPushButton* walkFinish_;
   QPushButton* walkCancel_;
   QPushButton* bin_;
+  QProgressBar* confidenceBar_;
+  QLabel* confidence_;
+  QDoubleSpinBox* targetSd_;
+  QPushButton* showNext_;
+  QLabel* nextCells_;
   QLabel* file_;
   QLabel* message_;
 };

@@ -3,6 +3,7 @@
 add_library(lodestone_models STATIC
   project_model.cpp
   project_model_sites.cpp
+  gp_map_store.cpp
   core_text.cpp
   floor_plan_model.cpp
   heatmap_model.cpp
@@ -30,6 +31,7 @@ add_library(lodestone_models STATIC
   undo_commands.cpp
   capture_session.cpp
   survey_model.cpp
+  survey_guidance_model.cpp
   survey_walk_model.cpp
   slam_input.cpp
   slam_model.cpp

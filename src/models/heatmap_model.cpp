@@ -1,5 +1,5 @@
-// HeatmapModel: core raster (cell_raster / idw_raster) -> core colorize -> QImage, recomputed when
-// the site or a display setting changes.
+// HeatmapModel: core raster (cell_raster / idw_raster / gp_raster) -> core colorize -> QImage,
+// recomputed when the site or a display setting changes.
 #include "heatmap_model.h"
 
 #include <algorithm>
@@ -10,6 +10,9 @@
 #include "component_names.h"
 #include "field/colormap.h"
 #include "field/difference_map.h"
+#include "gp_map_store.h"
+#include "gpmap/change_detection.h"
+#include "gpmap/gp_raster.h"
 #include "project_model.h"
 #include "survey/project.h"
 
@@ -48,6 +51,12 @@ void HeatmapModel::setFixedRange(double lo, double hi) {
   rebuild();
 }
 
+void HeatmapModel::setShowUncertainty(bool on) {
+  if (on == showSd_) return;
+  showSd_ = on;
+  rebuild();
+}
+
 void HeatmapModel::setReversed(bool on) {
   if (on == reversed_) return;
   reversed_ = on;
@@ -74,6 +83,7 @@ void HeatmapModel::setChangeThreshold(double ut) {
 
 QString HeatmapModel::title() const {
   if (isDifference_) return tr("\u0394%1 [%2]").arg(componentLabel(component_), fieldUnit());
+  if (isUncertainty()) return tr("sd of %1 [%2]").arg(componentLabel(component_), fieldUnit());
   return tr("%1 [%2]").arg(componentLabel(component_), fieldUnit());
 }
 
@@ -112,6 +122,7 @@ void HeatmapModel::rebuild() {
   hasData_ = false;
   isDifference_ = false;
   changed_.clear();
+  regions_.clear();
   compared_ = 0;
   error_.clear();
   const auto* sd = project_->currentSite();
@@ -121,13 +132,25 @@ void HeatmapModel::rebuild() {
     return;
   }
   if (compare_ >= 0 && compare_ != project_->currentSiteIndex() && project_->site(compare_)) {
-    if (buildDifference()) finishImage();
+    if (mode_ == Mode::GaussianProcess ? buildGpDifference() : buildDifference()) finishImage();
     emit changed();
     return;
   }
   try {
-    raster_ = mode_ == Mode::Cells ? lodestone::cell_raster(sd->fingerprints, sd->site, component_, params_)
-                                   : lodestone::idw_raster(sd->fingerprints, sd->site, component_, params_);
+    if (mode_ == Mode::GaussianProcess) {
+      QString why;
+      const auto m = project_->gpMaps()->map(project_->currentSiteIndex(), component_, &why);
+      if (!m) {
+        error_ = tr("No Gaussian-process map: %1").arg(why);
+        emit changed();
+        return;
+      }
+      raster_ = lodestone::gp_raster(m->map, sd->fingerprints, sd->site,
+                                     showSd_ ? lodestone::GpRasterValue::Sd : lodestone::GpRasterValue::Mean, params_);
+    } else {
+      raster_ = mode_ == Mode::Cells ? lodestone::cell_raster(sd->fingerprints, sd->site, component_, params_)
+                                     : lodestone::idw_raster(sd->fingerprints, sd->site, component_, params_);
+    }
   } catch (const std::exception& e) {
     error_ = QString::fromStdString(e.what());
     emit changed();
@@ -136,8 +159,8 @@ void HeatmapModel::rebuild() {
   const double rmin = raster_.min_value(), rmax = raster_.max_value();
   hasData_ = std::isfinite(rmin);
   if (!hasData_) error_ = tr("No fingerprint of this site has %1.").arg(componentLabel(component_));
-  if (autoRange_) {
-    lo_ = hasData_ ? rmin : 0.0;
+  if (autoRange_ || isUncertainty()) {  // the field's fixed range means nothing for an sd
+    lo_ = hasData_ && !isUncertainty() ? rmin : 0.0;  // an sd legend starts at "known exactly"
     hi_ = hasData_ ? rmax : 1.0;
     if (!(hi_ > lo_)) hi_ = lo_ + 1.0;  // a flat field still gets a readable legend
   } else {
@@ -174,6 +197,48 @@ bool HeatmapModel::buildDifference() {
     // Symmetric, so no change is the middle of the ramp; at least +-threshold so sensor noise stays
     // near the middle colour.
     const double m = std::max({d.max_abs_delta, threshold_, 0.1});
+    lo_ = -m;
+    hi_ = m;
+    hasData_ = true;
+    return true;
+  } catch (const std::exception& e) {
+    error_ = QString::fromStdString(e.what());
+    return false;
+  }
+}
+
+bool HeatmapModel::buildGpDifference() {
+  const int now = project_->currentSiteIndex();
+  const auto* sd = project_->currentSite();
+  isDifference_ = true;
+  QString why;
+  const auto after = project_->gpMaps()->map(now, component_, &why);
+  const auto before = after ? project_->gpMaps()->map(compare_, component_, &why) : nullptr;
+  if (!after || !before) {
+    error_ = tr("No Gaussian-process map: %1").arg(why);
+    return false;
+  }
+  try {
+    // Both maps on this survey's pixel grid and walkable area, so the pixels line up.
+    using lodestone::GpRasterValue;
+    raster_ = lodestone::gp_raster(after->map, sd->fingerprints, sd->site, GpRasterValue::Mean, params_);
+    const lodestone::Raster old =
+        lodestone::gp_raster(before->map, sd->fingerprints, sd->site, GpRasterValue::Mean, params_);
+    double m = 0.0;
+    for (size_t i = 0; i < raster_.values.size(); ++i) {
+      raster_.values[i] -= old.values[i];  // NaN stays NaN outside the area
+      if (std::isfinite(raster_.values[i])) m = std::max(m, std::abs(static_cast<double>(raster_.values[i])));
+    }
+    const auto readings = lodestone::change_readings_from_fingerprints(sd->fingerprints, component_);
+    compared_ = static_cast<int>(readings.size());
+    lodestone::ChangeOptions opt;
+    opt.threshold_z = kChangeZ;
+    opt.min_readings = lodestone::kMinRegionReadingsFingerprints;
+    const lodestone::ChangeResult r = lodestone::detect_changes(before->map, readings, opt);
+    for (const auto& g : r.regions)
+      regions_ << ChangeRegion{QPointF(g.centre.x, g.centre.y), g.radius_m, g.max_abs_z, g.mean_delta_ut, g.n};
+    // Symmetric about no change, at least +-threshold_ so the maps' interpolation noise stays pale.
+    m = std::max({m, threshold_, 0.1});
     lo_ = -m;
     hi_ = m;
     hasData_ = true;

@@ -1,6 +1,6 @@
-// HeatmapModel: one field component of the current site rendered as an image, either the paper's
-// cell map (Figure 7) or an inverse-distance interpolation, coloured with viridis over an automatic
-// or fixed range. The image is placed in site metres (siteRect()); views only scale and draw it.
+// HeatmapModel: one field component of the current site rendered as an image: the paper's cell map
+// (Figure 7), an inverse-distance interpolation, or the Gaussian-process map's mean or sd (how well
+// the map knows the field there), coloured with viridis over an automatic or fixed range. The image is placed in site metres (siteRect()); views only scale and draw it.
 #pragma once
 
 #include <QColor>
@@ -23,9 +23,10 @@ class HeatmapModel : public QObject {
   Q_PROPERTY(bool autoRange READ autoRange WRITE setAutoRange NOTIFY changed)
   Q_PROPERTY(bool reversed READ reversed WRITE setReversed NOTIFY changed)
   Q_PROPERTY(double resolution READ resolution WRITE setResolution NOTIFY changed)
+  Q_PROPERTY(bool showUncertainty READ showUncertainty WRITE setShowUncertainty NOTIFY changed)
 
  public:
-  enum class Mode { Cells, Interpolated };
+  enum class Mode { Cells, Interpolated, GaussianProcess };
   Q_ENUM(Mode)
 
   explicit HeatmapModel(ProjectModel* project, QObject* parent = nullptr);
@@ -41,6 +42,10 @@ class HeatmapModel : public QObject {
   void setFixedRange(double lo, double hi);  // ignored unless lo < hi; switches auto off
   double fixedMin() const { return fixedLo_; }
   double fixedMax() const { return fixedHi_; }
+  // With the Gaussian-process mode: the map's predictive sd of the field (uT) instead of its mean.
+  bool showUncertainty() const { return showSd_; }
+  void setShowUncertainty(bool on);
+  bool isUncertainty() const { return showSd_ && mode_ == Mode::GaussianProcess && !isDifference_; }
   bool reversed() const { return reversed_; }
   void setReversed(bool on);
   double resolution() const { return params_.metres_per_pixel; }  // metres per image pixel
@@ -48,13 +53,24 @@ class HeatmapModel : public QObject {
 
   // Difference map (the paper's Figures 9-10): this site minus another survey of the same place,
   // per grid cell, on a symmetric range; cells changed by more than the threshold are listed.
-  // -1 (or the current site itself) shows the field instead.
+  // -1 (or the current site itself) shows the field instead. In the Gaussian-process mode the
+  // difference is of the two GP maps, and the change regions are this survey's fingerprints that
+  // the other survey's map does not explain (|z| > kChangeZ, core gpmap/change_detection.h).
   int compareSite() const { return compare_; }
   void setCompareSite(int siteIndex);
   double changeThreshold() const { return threshold_; }  // uT
   void setChangeThreshold(double ut);                   // ignored unless >= 0
   bool isDifference() const { return isDifference_; }
   const QList<QRectF>& changedCells() const { return changed_; }  // site metres, top() = min y
+  struct ChangeRegion {
+    QPointF centre;        // site metres
+    double radiusM = 0.0;
+    double maxAbsZ = 0.0;
+    double meanDeltaUt = 0.0;
+    int count = 0;         // flagged fingerprints
+  };
+  static constexpr double kChangeZ = 3.0;   // as lodestone-cli changes' default threshold
+  const QList<ChangeRegion>& changeRegions() const { return regions_; }  // largest |z| first
   int comparedCellCount() const { return compared_; }
 
   // Outputs, valid after changed().
@@ -81,6 +97,7 @@ class HeatmapModel : public QObject {
  private:
   void rebuild();
   bool buildDifference();
+  bool buildGpDifference();
   void finishImage();
 
   ProjectModel* project_;
@@ -89,6 +106,7 @@ class HeatmapModel : public QObject {
   bool autoRange_ = true;
   double fixedLo_ = 30.0, fixedHi_ = 70.0;  // uT, about the Earth's range
   bool reversed_ = false;
+  bool showSd_ = false;
   lodestone::RasterParams params_;
   lodestone::Raster raster_;
   QImage image_;
@@ -98,6 +116,7 @@ class HeatmapModel : public QObject {
   double threshold_ = 2.0;  // uT: four times the sensor noise of Table III
   bool isDifference_ = false;
   QList<QRectF> changed_;
+  QList<ChangeRegion> regions_;
   int compared_ = 0;
   bool hasData_ = false;
   QString error_;

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "component_names.h"
+#include "gp_map_store.h"
 #include "project_model.h"
 #include "replay_source.h"
 #include "simulated_source.h"
@@ -124,6 +125,15 @@ QString LiveLocalizationModel::offMapRule() {
       .arg(kOffMapSigmas);
 }
 
+QString LiveLocalizationModel::bandRule() {
+  return tr("Outside the map's band: for %1 s or longer, the reading's F differs from the Gaussian-process "
+            "map at the best match by more than %2 times the sd the map expects of a reading there. The "
+            "map predicts a reading within 3 sd with probability 99.7 %; beyond it the field has changed "
+            "since the survey (moved furniture, new steel) or the sensor has an offset.")
+      .arg(kOffMapHoldS)
+      .arg(kBandZ);
+}
+
 const std::vector<double>& LiveLocalizationModel::weights() const {
   static const std::vector<double> none;
   return localizer_ && weightsValid_ ? localizer_->last_weights() : none;
@@ -136,6 +146,7 @@ void LiveLocalizationModel::rebuildDatabase() {
   siteName_ = sd ? QString::fromStdString(sd->site.name) : QString();
   cell_ = sd ? sd->site.grid_cell_m : 1.0;
   posterior_.setSite(sd);
+  bandMap_ = sd ? project_->gpMaps()->map(project_->currentSiteIndex(), lodestone::Component::F) : nullptr;
   room_ = -1;
   active_ = decide();  // the database's tilt decides between H, Z and F
   rebuildLocalizer();
@@ -178,28 +189,27 @@ void LiveLocalizationModel::reset() {
   errorSum_ = 0.0;
   firstT_ = 0.0;
   costNs_ = costCount_ = 0;
-  runStart_.reset();
-  runCount_ = 0;
+  offMapHold_.reset();
+  bandHold_.reset();
   image_ = QImage();
   publish_.stop();
   emit updated();
 }
 
-void LiveLocalizationModel::updateOffMap(double t, bool far) {
-  // Hysteresis: the state flips only after every sample of kOffMapHoldS disagreed with it, so one
-  // transient (a door, a passing trolley) neither raises nor clears the warning.
-  if (far == snap_.offMap) {
-    runStart_.reset();
+void LiveLocalizationModel::Hold::update(double t, bool condition, bool& state) {
+  // One transient (a door, a passing trolley) neither raises nor clears a warning.
+  if (condition == state) {
+    runStart.reset();
     return;
   }
-  if (!runStart_ || t < *runStart_) {
-    runStart_ = t;
-    runCount_ = 0;
+  if (!runStart || t < *runStart) {
+    runStart = t;
+    runCount = 0;
   }
-  ++runCount_;
-  if (t - *runStart_ >= kOffMapHoldS && runCount_ >= kMinRunSamples) {
-    snap_.offMap = far;
-    runStart_.reset();
+  ++runCount;
+  if (t - *runStart >= kOffMapHoldS && runCount >= kMinRunSamples) {
+    state = condition;
+    runStart.reset();
   }
 }
 
@@ -246,7 +256,14 @@ void LiveLocalizationModel::processSample(const lodestone::RawSample& sample) {
   for (lodestone::Component c : localizer_->model().components())
     worst = std::max(worst, std::abs(value(s.reading, c) - db_.value(e.map_index, c)));
   s.worstDeviation = worst / params_.model.sigma_ut;
-  updateOffMap(sample.t, s.worstDeviation > kOffMapSigmas);
+  offMapHold_.update(sample.t, s.worstDeviation > kOffMapSigmas, s.offMap);
+  s.bandZ = std::numeric_limits<double>::quiet_NaN();
+  const double f = value(s.reading, lodestone::Component::F);
+  if (bandMap_ && std::isfinite(f)) {
+    const lodestone::GpPrediction p = bandMap_->map.predict(e.map_position.x, e.map_position.y);
+    s.bandZ = (f - p.mean_ut) / bandMap_->map.reading_sd(p);
+    bandHold_.update(sample.t, std::abs(s.bandZ) > kBandZ, s.outOfBand);
+  }
 
   std::optional<lodestone::Point2> truth = truth_ ? truth_(sample) : std::nullopt;
   s.truth = truth ? std::optional(qt(*truth)) : std::nullopt;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -26,6 +27,7 @@
 namespace lodestone::models {
 
 class ProjectModel;
+struct SiteMap;
 
 // What the views draw; refreshed on updated(). Positions in site metres (y up), fields in uT.
 struct LiveSnapshot {
@@ -44,6 +46,11 @@ struct LiveSnapshot {
   double bestLogLikelihood = 0.0;
   double worstDeviation = 0.0;         // max over used components of |reading - MAP| / sigma
   bool offMap = false;
+  // The reading's F against the site's Gaussian-process map at the best match: (F - mean) / sd of a
+  // new reading there (NaN without a map). outOfBand: |bandZ| above kBandZ, with the same
+  // hysteresis as offMap: the readings have left the map's band (a changed room, a sensor offset).
+  double bandZ = std::numeric_limits<double>::quiet_NaN();
+  bool outOfBand = false;
   std::optional<QPointF> truth;        // the device's true position, when the source knows it
   double error = 0.0, meanError = 0.0; // m, valid when errorCount > 0
   qint64 errorCount = 0;
@@ -63,6 +70,7 @@ class LiveLocalizationModel : public QObject {
 
   static constexpr double kOffMapSigmas = 4.0;    // per-component |deviation| of the best match
   static constexpr double kOffMapHoldS = 0.5;     // the rule must hold (or fail) this long
+  static constexpr double kBandZ = 3.0;           // as lodestone-cli changes' default threshold
   static constexpr int kPublishIntervalMs = 40;   // 25 Hz, DESIGN "Decisions"
   static constexpr double kTrailSpacingS = 0.1;   // trail points at most 10 per second of samples
 
@@ -94,6 +102,7 @@ class LiveLocalizationModel : public QObject {
   int trailCapacity() const { return trailCapacity_; }
   void setTrailCapacity(int n);
   static QString offMapRule();        // the warning's rule in words, for a tooltip
+  static QString bandRule();
 
   const LiveSnapshot& snapshot() const { return snap_; }
   QList<QPointF> trail() const { return trail_.toList(); }  // oldest first
@@ -122,7 +131,14 @@ class LiveLocalizationModel : public QObject {
   void rebuildLocalizer();  // after a settings change; resets the statistics
   ComponentDecision decide() const;
   void updateDecision();
-  void updateOffMap(double t, bool far);
+  // Hysteresis of a live warning: the state flips only after every sample of kOffMapHoldS (and at
+  // least three) disagreed with it.
+  struct Hold {
+    std::optional<double> runStart;
+    int runCount = 0;
+    void reset() { runStart.reset(), runCount = 0; }
+    void update(double t, bool condition, bool& state);
+  };
   void schedule();
   void publish();
 
@@ -148,8 +164,8 @@ class LiveLocalizationModel : public QObject {
   bool weightsValid_ = false;
   double errorSum_ = 0.0, firstT_ = 0.0;
   qint64 costNs_ = 0, costCount_ = 0;
-  std::optional<double> runStart_;  // start of the current run of samples that disagree with the off-map state
-  int runCount_ = 0;
+  Hold offMapHold_, bandHold_;
+  std::shared_ptr<const SiteMap> bandMap_;  // the site's map of F, or null
   QTimer publish_;
 };
 

@@ -15,6 +15,7 @@
 #include <QUndoStack>
 
 #include "core_text.h"
+#include "gp_map_store.h"
 #include "io/io_error.h"
 #include "io/project_file.h"
 #include "sim/demo_site.h"
@@ -38,7 +39,8 @@ bool valid_site(const lodestone::Project& p, int site) { return site >= 0 && sit
 ProjectModel::ProjectModel(QObject* parent)
     : QObject(parent),
       autosaveFolder_(QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) + QStringLiteral("/autosave")),
-      undo_(new QUndoStack(this)) {}
+      undo_(new QUndoStack(this)),
+      gpMaps_(new GpMapStore(this, this)) {}
 
 ProjectModel::~ProjectModel() {
   undo_->clear();  // commands refer to this model; drop them before the file closes
@@ -55,6 +57,26 @@ void ProjectModel::setProject(lodestone::Project project, const QString& filePat
   emit projectChanged();
   emit siteChanged();
   emit fileChanged(filePath_);
+}
+
+std::optional<lodestone::GpHyper> ProjectModel::cachedGpHyper(int site, lodestone::Component c,
+                                                              std::uint64_t inputHash) const {
+  if (!file_ || !valid_site(project_, site)) return std::nullopt;
+  try {
+    return file_->cached_gp_hyper(project_.sites[static_cast<size_t>(site)].site.name, c, inputHash);
+  } catch (const std::exception&) {
+    return std::nullopt;  // an unreadable cache is a miss
+  }
+}
+
+bool ProjectModel::storeGpHyper(int site, lodestone::Component c, std::uint64_t inputHash, const lodestone::GpHyper& h) {
+  if (!file_ || !valid_site(project_, site)) return false;
+  try {
+    file_->store_gp_hyper(project_.sites[static_cast<size_t>(site)].site.name, c, inputHash, h);
+    return true;
+  } catch (const std::exception&) {
+    return false;  // dropped on purpose (see the header): the next open fits again
+  }
 }
 
 void ProjectModel::loadDemo() { setProject(lodestone::make_demo_project()); }

@@ -7,12 +7,15 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include <QObject>
 #include <QString>
 #include <QStringList>
 
+#include "field/field_components.h"
+#include "gpmap/gp_model.h"
 #include "survey/project.h"
 
 class QUndoStack;
@@ -22,6 +25,8 @@ class ProjectFile;
 }
 
 namespace lodestone::models {
+
+class GpMapStore;
 
 class ProjectModel : public QObject {
   Q_OBJECT
@@ -71,6 +76,15 @@ class ProjectModel : public QObject {
   int fingerprintCount() const;  // of the current site
 
   QUndoStack* undoStack() const { return undo_; }
+  // The GP maps of this project's sites (models/gp_map_store.h), shared by every page.
+  GpMapStore* gpMaps() const { return gpMaps_; }
+
+  // The project file's GP fit cache (io/project_gp_cache.h). Reading needs an open file; storing
+  // writes only into a file that is already open: a cache is no reason to create an autosave, and
+  // a failed write is dropped (the map is refitted next time) rather than reported as a lost edit.
+  // storeGpHyper returns whether the fit is now in the file.
+  std::optional<lodestone::GpHyper> cachedGpHyper(int site, lodestone::Component c, std::uint64_t inputHash) const;
+  bool storeGpHyper(int site, lodestone::Component c, std::uint64_t inputHash, const lodestone::GpHyper& h);
 
   // The edits the undo commands make. Each one commits to the project file first (opening an
   // autosave file if there is none yet) and changes memory only when that worked; on failure it
@@ -134,6 +148,7 @@ class ProjectModel : public QObject {
   QString autosaveFolder_;
   int current_ = -1;
   QUndoStack* undo_;
+  GpMapStore* gpMaps_;
 };
 
 }  // namespace lodestone::models

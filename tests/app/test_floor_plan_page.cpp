@@ -332,9 +332,9 @@ class TestFloorPlanPage : public QObject {
     }
     p.sites.push_back(moved);
     project_.setProject(p);
-    project_.setCurrentSiteIndex(2);
+    project_.setCurrentSiteIndex(static_cast<int>(p.sites.size()) - 1);
     auto* compare = page_->findChild<QComboBox*>(QStringLiteral("compareSelector"));
-    QCOMPARE(compare->count(), 3);  // none, House, Street
+    QCOMPARE(compare->count(), static_cast<int>(p.sites.size()));  // none and the other sites (House, Street, ...)
     compare->setCurrentIndex(compare->findText(QStringLiteral("House")));
     QVERIFY(page_->heatmapModel()->isDifference());
     QCOMPARE(page_->heatmapModel()->changedCells().size(), 4);
@@ -361,8 +361,47 @@ class TestFloorPlanPage : public QObject {
     stats.show();
     QVERIFY(QTest::qWaitForWindowExposed(&stats));
     QCOMPARE(stats.model()->columnCount(), project_.siteCount());
-    QCOMPARE(stats.table()->model()->headerData(2, Qt::Horizontal).toString(), QStringLiteral("House (speaker moved)"));
+    QCOMPARE(stats.table()->model()->headerData(project_.siteCount() - 1, Qt::Horizontal).toString(),
+             QStringLiteral("House (speaker moved)"));
     grab(&stats, "statistics_page.png");
+  }
+
+  void gaussianProcessChangeMapCirclesTheMovedCabinet() {
+    // The demo's re-survey of the house after one cabinet moved: the GP difference circles the
+    // cabinet's old and new places and nothing else.
+    project_.setProject(testing::demoProject());
+    const int resurvey = project_.siteNames().indexOf(QStringLiteral("House (re-survey)"));
+    QVERIFY(resurvey >= 0);
+    project_.setCurrentSiteIndex(resurvey);
+    auto* mode = page_->findChild<QComboBox*>(QStringLiteral("modeSelector"));
+    mode->setCurrentIndex(mode->findText(QStringLiteral("Gaussian process")));
+    auto* compare = page_->findChild<QComboBox*>(QStringLiteral("compareSelector"));
+    compare->setCurrentIndex(compare->findText(QStringLiteral("House")));
+    models::HeatmapModel* heat = page_->heatmapModel();
+    QVERIFY2(heat->isDifference() && heat->hasData(), qPrintable(heat->errorString()));
+    const auto move = demo_cabinet_move();
+    const QPointF was(move.old_dipole.position.x, move.old_dipole.position.y);
+    const QPointF now(move.new_dipole.position.x, move.new_dipole.position.y);
+    auto dist = [](const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); };
+    bool nearOld = false, nearNew = false;
+    for (const auto& r : heat->changeRegions()) {
+      const double dOld = dist(r.centre, was), dNew = dist(r.centre, now);
+      QVERIFY2(std::min(dOld, dNew) < 2.0, qPrintable(QStringLiteral("a region at (%1, %2)").arg(r.centre.x()).arg(r.centre.y())));
+      nearOld |= dOld < 2.0;
+      nearNew |= dNew < 2.0;
+    }
+    QVERIFY(nearOld && nearNew);
+    QVERIFY(page_->findChild<QLabel*>(QStringLiteral("differenceSummary"))->text().contains(QStringLiteral("region")));
+    QVERIFY(!page_->findChild<QDoubleSpinBox*>(QStringLiteral("changeThreshold"))->isEnabled());
+    grab(page_.get(), "heatmap_gp_changes.png");
+    // The uncertainty view of the same survey has its own legend, in uT from 0.
+    compare->setCurrentIndex(0);
+    mode->setCurrentIndex(mode->findText(QStringLiteral("Gaussian process: uncertainty (sd)")));
+    QVERIFY(heat->isUncertainty());
+    QVERIFY(page_->legend()->title().startsWith(QStringLiteral("sd of F")));
+    grab(page_.get(), "heatmap_gp_sd.png");
+    mode->setCurrentIndex(mode->findText(QStringLiteral("Cells")));
+    QVERIFY(!heat->isUncertainty());
   }
 
  private:

@@ -8,6 +8,7 @@
 #include <QDir>
 #include <QLabel>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QTemporaryDir>
 #include <QUndoStack>
 #include <QtTest>
@@ -22,6 +23,8 @@
 #include "sim/demo_site.h"
 #include "simulated_source.h"
 #include "source_manager.h"
+#include "survey_cell_layer.h"
+#include "survey_guidance_model.h"
 #include "survey_model.h"
 #include "survey_page.h"
 
@@ -110,6 +113,28 @@ class TestSurveyPage : public QObject {
     QCOMPARE(survey->progress().done, 3);
     QVERIFY(page_->findChild<QLabel*>(QStringLiteral("surveyProgress"))->text().startsWith(QStringLiteral("3 of ")));
     QVERIFY(count(project_.filePath(), QStringLiteral("SELECT COUNT(*) FROM fingerprints")) == 3);
+  }
+
+  void guidanceFollowsTheCaptures() {
+    // Three cells make a Gaussian-process map: the confidence is a share of the house and the
+    // next cells are ringed on the plan, none of them a captured cell.
+    models::SurveyGuidanceModel* guidance = page_->guidance();
+    QVERIFY2(guidance->hasMap(), qPrintable(guidance->mapMessage()));
+    QCOMPARE(guidance->cellsMeasured(), 3);
+    QVERIFY(guidance->coveragePct() > 0.0 && guidance->coveragePct() < 50.0);
+    QVERIFY(page_->findChild<QLabel*>(QStringLiteral("surveyConfidence"))->text().contains(QStringLiteral("%")));
+    const QString next = page_->findChild<QLabel*>(QStringLiteral("surveyNextCells"))->text();
+    QVERIFY2(next.contains(QStringLiteral("1. ")), qPrintable(next));
+    QCOMPARE(page_->cellLayer()->suggestions().size(), guidance->count());
+    for (const auto& s : guidance->suggestions())
+      for (int row : rows_) QVERIFY(page_->survey()->centreOf(row) != s.position);
+    auto* show = page_->findChild<QPushButton*>(QStringLiteral("surveyShowNext"));
+    show->click();
+    QVERIFY(page_->findChild<QLabel*>(QStringLiteral("surveyNextCells"))->text().isEmpty());
+    QVERIFY(page_->cellLayer()->suggestions().isEmpty());
+    QVERIFY(page_->grab().save(QStringLiteral(LODESTONE_SCREENSHOT_DIR "/survey_page_guidance_hidden.png")));
+    show->click();
+    QVERIFY(page_->grab().save(QStringLiteral(LODESTONE_SCREENSHOT_DIR "/survey_page_guidance.png")));
   }
 
   void undoRemovesTheLastCapture() {

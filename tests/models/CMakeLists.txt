@@ -15,6 +15,8 @@ lodestone_model_test(test_fingerprint_table_model test_fingerprint_table_model.c
 lodestone_model_test(test_evaluation_model test_evaluation_model.cpp)
 lodestone_model_test(test_field_statistics_model test_field_statistics_model.cpp)
 lodestone_model_test(test_heatmap_model test_heatmap_model.cpp)
+lodestone_model_test(test_gp_map_store test_gp_map_store.cpp)  # GP maps: reuse, refit, the file cache, heatmap views
+lodestone_model_test(test_survey_guidance_model test_survey_guidance_model.cpp)
 lodestone_model_test(test_floor_plan_model test_floor_plan_model.cpp)
 lodestone_model_test(test_sample_sources test_sample_sources.cpp)
 lodestone_model_test(test_live_localization_model test_live_localization_model.cpp)

@@ -92,6 +92,37 @@ class TestLiveLocalizationBehaviour : public QObject {
     QVERIFY(!model.snapshot().offMap);
   }
 
+  void bandWarningFromTheGaussianProcessMap() {
+    LiveLocalizationModel model(&project_);
+    sensors::SimulatedSource sim;
+    sim.setPosition({6.5, 4.5});
+    RawSample last;
+    connect(&sim, &sensors::SampleSource::sampleReceived, this, [&](const RawSample& s) { last = s; });
+    model.setSource(&sim);
+    for (int i = 0; i < 30; ++i) sim.tick();
+    // In the surveyed house the reading is inside the map's band.
+    QVERIFY(std::isfinite(model.snapshot().bandZ));
+    QVERIFY2(std::abs(model.snapshot().bandZ) < LiveLocalizationModel::kBandZ,
+             qPrintable(QString::number(model.snapshot().bandZ)));
+    QVERIFY(!model.snapshot().outOfBand);
+    double t = last.t;
+    auto feed = [&](int n, const Vec3& offset) {
+      for (int i = 0; i < n; ++i) {
+        RawSample s = last;
+        s.t = (t += 0.1);
+        s.mag += offset;
+        model.processSample(s);
+      }
+    };
+    feed(3, Vec3(0, 0, -40));
+    QVERIFY2(!model.snapshot().outOfBand, "0.3 s is a transient");
+    feed(5, Vec3(0, 0, -40));
+    QVERIFY(model.snapshot().outOfBand);
+    QVERIFY(std::abs(model.snapshot().bandZ) > LiveLocalizationModel::kBandZ);
+    feed(8, Vec3::Zero());
+    QVERIFY(!model.snapshot().outOfBand);
+  }
+
   void updatesAreCoalescedButEverySampleCounts() {
     LiveLocalizationModel model(&project_);
     sensors::SimulatedSource sim;
