@@ -1,5 +1,6 @@
 # Packaging checks: the desktop file and AppStream metainfo validate, the man page documents every
-# verb, and the Debian package installs into a scratch root where its lodestone-cli runs.
+# verb, the Debian package installs into a scratch root where its lodestone-cli runs, and lintian
+# finds no error or warning in it.
 # A missing validator skips its test (exit code 77) with the reason; .ci/run installs them all.
 set(pkg_dir "${PROJECT_SOURCE_DIR}/packaging")
 set(app_id "io.github.lodestone_survey.Lodestone")
@@ -20,6 +21,8 @@ set_tests_properties(packaging_desktop_file packaging_metainfo packaging_man_pag
 if(NOT LODESTONE_SANITIZE)
   add_test(NAME packaging_deb_installs
            COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_deb.sh" "${PROJECT_BINARY_DIR}" "${app_id}")
-  set_tests_properties(packaging_deb_installs PROPERTIES LABELS Packaging SKIP_RETURN_CODE 77 TIMEOUT 600
-                       RUN_SERIAL TRUE)
+  add_test(NAME packaging_deb_lintian
+           COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/test_lintian.sh" "${PROJECT_BINARY_DIR}")
+  set_tests_properties(packaging_deb_installs packaging_deb_lintian PROPERTIES LABELS Packaging
+                       SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

@@ -20,7 +20,9 @@ dpkg-deb -x "$deb" "$work/root"
 for f in usr/bin/lodestone usr/bin/lodestone-cli \
          usr/share/applications/$app_id.desktop usr/share/metainfo/$app_id.metainfo.xml \
          usr/share/icons/hicolor/scalable/apps/$app_id.svg usr/share/icons/hicolor/48x48/apps/$app_id.png \
-         usr/share/man/man1/lodestone-cli.1 usr/share/lodestone/demo.lodestone; do
+         usr/share/man/man1/lodestone-cli.1.gz usr/share/man/man1/lodestone.1.gz \
+         usr/share/doc/lodestone/copyright usr/share/doc/lodestone/changelog.gz \
+         usr/share/lodestone/demo.lodestone; do
   [ -e "$work/root/$f" ] || { echo "FAIL: the package lacks /$f"; exit 1; }
 done
 cd "$work"
