@@ -18,8 +18,16 @@ struct HeatmapOptions {
   bool reversed = false;
   bool show_points = true;
   bool draw_plan = true;                // the site's scaled plan image under the map
-  double pixels_per_metre = 40.0;
+  // Output size. width_px wide (a screen's width by default), the text, legend, scale bar and
+  // margins growing with it so a map of a large floor stays readable when shown whole; or, with
+  // native, one output pixel per plan pixel (the plan's resolution; needs a scaled plan).
+  int width_px = 1600;
+  bool native = false;
 };
+
+// The map's scale (output pixels per metre) for a site `site_width_m` wide; throws
+// std::runtime_error for native without a scaled plan or a width too small for the frame.
+double heatmap_pixels_per_metre(const SiteData& site, const HeatmapOptions& options, double site_width_m);
 
 // Writes PNG (or any format Qt knows from the suffix). Throws std::runtime_error on failure.
 void write_heatmap_image(const SiteData& site, const HeatmapOptions& options, const std::string& path);

@@ -40,6 +40,14 @@ int run(const Args& args) {
     o.lo = lohi->first;
     o.hi = lohi->second;
   }
+  if (const auto w = args.get("width")) {
+    const double px = args.number("width", 1600);
+    if (!(px >= 300 && px <= 20000) || px != static_cast<int>(px))
+      throw UsageError("--width expects a whole number of pixels from 300 to 20000, got " + *w);
+    o.width_px = static_cast<int>(px);
+  }
+  o.native = args.flag("native");
+  if (o.native && args.get("width")) throw UsageError("--native sets the size from the plan; drop --width");
   write_heatmap_image(sd, o, *out);
   std::cout << "wrote " << *out << "\n";
   return 0;
@@ -48,7 +56,7 @@ int run(const Args& args) {
 Verb heatmap_verb() {
   VerbSpec s;
   s.name = "heatmap";
-  s.synopsis = "PROJECT [--component F] [--method cells|idw|gp] [--show mean|sd] [--range MIN:MAX] -o FILE.png";
+  s.synopsis = "PROJECT [--component F] [--method cells|idw|gp] [--show mean|sd] [--range MIN:MAX] [--width PX | --native] -o FILE.png";
   s.summary = "Draw a site's field map (cells, interpolated or Gaussian process, or the GP's sd) with a legend in uT.";
   s.options = {{"output", "FILE", "image to write (.png)"},
                {"component", "x|y|z|f|hp|v|h", "component: X', Y', Z', F (default), H', tilt-compensated Z, H"},
@@ -58,6 +66,8 @@ Verb heatmap_verb() {
                {"range", "LO:HI", "fixed colour range in uT (to compare surveys)"},
                {"reversed", "", "reverse the colour map"},
                {"hide-points", "", "do not mark the fingerprint positions"},
+               {"width", "PX", "image width in pixels (default 1600); text, legend and scale bar grow with it"},
+               {"native", "", "the plan's own resolution (one pixel per plan pixel) instead of --width"},
                {"no-plan", "", "leave out the site's floor plan image"},
                {"site", "NAME", "site of the project"}};
   s.min_positionals = s.max_positionals = 1;

@@ -1,6 +1,7 @@
 // QPainter rendering of the site map with an optional route overlay.
 #include "site_map_image.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -17,6 +18,11 @@ namespace lodestone::report {
 QImage render_site_map(const SiteData& sd, const SiteMapOptions& o) {
   RasterParams rp;
   rp.metres_per_pixel = 0.05;
+  // The scale from the field's extent, then a raster no finer than the output pixels.
+  const Raster extent = empty_raster(sd.fingerprints, sd.site, rp);
+  const double extent_m = std::max(extent.width * rp.metres_per_pixel, 1e-3);
+  const double s = std::min(o.pixels_per_metre, o.max_map_width_px / extent_m);
+  rp.metres_per_pixel = std::max(0.05, 1.0 / s);
   const Raster r = cell_raster(sd.fingerprints, sd.site, o.component, rp);
   const double lo = r.min_value(), hi = r.max_value();
   if (!std::isfinite(lo) || !std::isfinite(hi))
@@ -25,7 +31,6 @@ QImage render_site_map(const SiteData& sd, const SiteMapOptions& o) {
   const std::vector<std::uint8_t> rgba = colorize(r, lo, hi);
   const QImage field(rgba.data(), r.width, r.height, r.width * 4, QImage::Format_RGBA8888);
 
-  const double s = o.pixels_per_metre;
   const double w_m = r.width * r.metres_per_pixel, h_m = r.height * r.metres_per_pixel;
   const int margin = 24, legend_w = 90, title_h = o.title.isEmpty() ? 0 : 30;
   const int map_w = static_cast<int>(std::ceil(w_m * s)), map_h = static_cast<int>(std::ceil(h_m * s));
@@ -107,7 +112,7 @@ QImage render_site_map(const SiteData& sd, const SiteMapOptions& o) {
   p.drawText(QRectF(bar.left() - 6, bar.bottom() + 4, 80, 16), Qt::AlignLeft,
              QStringLiteral("%1 [\u00b5T]").arg(QString::fromUtf8(component_name(o.component).data(),
                                                                    static_cast<int>(component_name(o.component).size()))));
-  const double scale_m = w_m > 40 ? 10.0 : (w_m > 12 ? 2.0 : 1.0);
+  const double scale_m = scale_bar_length_m(w_m);
   const QPointF sb(origin.x(), origin.y() + map_h + 14);
   p.setPen(QPen(Qt::black, 3));
   p.drawLine(sb, sb + QPointF(scale_m * s, 0));

@@ -20,6 +20,10 @@ struct RouteOverlay {
 struct SiteMapOptions {
   Component component = Component::F;
   double pixels_per_metre = 30.0;
+  // A large floor is drawn at a smaller scale so the map is at most this wide: the report shows it
+  // at page width, and its text, legend and scale bar keep a readable size only if the image does
+  // not dwarf them (a 236 m floor at 30 px/m would be 7,000 px wide with 12 px text).
+  int max_map_width_px = 900;
   QString title;                         // drawn above the map
   const RouteOverlay* route = nullptr;   // borrowed; nullptr: heatmap only
 };

@@ -36,3 +36,14 @@ set_target_properties(test_cli_report PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC
 add_dependencies(test_cli_report lodestone-cli)
 gtest_discover_tests(test_cli_report DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# Map images: site names in Chinese and Arabic have glyphs; heatmap text grows with --width.
+if(TARGET Qt6::Gui)
+add_executable(test_cli_images test_cli_images.cpp)
+target_link_libraries(test_cli_images PRIVATE Qt6::Gui lodestone_flags GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cli_images PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>")
+set_target_properties(test_cli_images PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+add_dependencies(test_cli_images lodestone-cli)
+gtest_discover_tests(test_cli_images DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

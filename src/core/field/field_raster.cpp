@@ -127,4 +127,12 @@ Raster idw_raster(const std::vector<Fingerprint>& fps, const Site& site, Compone
   return r;
 }
 
+double scale_bar_length_m(double map_width_m) {
+  double best = 1.0;
+  for (double decade = 1.0; decade <= 1e4; decade *= 10)
+    for (double m : {1.0, 2.0, 5.0})
+      if (m * decade <= map_width_m / 5) best = m * decade;
+  return best;
+}
+
 }  // namespace lodestone

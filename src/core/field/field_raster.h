@@ -59,4 +59,8 @@ class IdwInterpolator {
 Raster idw_raster(const std::vector<Fingerprint>& fps, const Site& site, Component c,
                   const RasterParams& params);
 
+// The length of a map's scale bar: the largest 1, 2 or 5 x 10^k metres not above a fifth of the
+// map's width (at least 1 m), so the bar is a round number of about the same share of any map.
+double scale_bar_length_m(double map_width_m);
+
 }  // namespace lodestone
