@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <span>
 #include <string>
 #include <string_view>
@@ -23,8 +24,7 @@ class LineFramer {
     const char* p = reinterpret_cast<const char*>(bytes.data());
     const char* const end = p + bytes.size();
     while (p < end) {
-      const char* eol = p;
-      while (eol < end && *eol != '\n' && *eol != '\r') ++eol;
+      const char* eol = find_line_end(p, end);
       if (eol == end) {
         keep_partial(p, end, overlong);
         break;
@@ -53,6 +53,16 @@ class LineFramer {
   void reset() {
     buf_.clear();
     discarding_ = false;
+  }
+
+  // The first CR or LF in [p, end), or end. memchr rather than a byte loop: every text parser
+  // and the detector scan each byte for these two, and memchr does it a word at a time.
+  static const char* find_line_end(const char* p, const char* end) {
+    const auto n = static_cast<std::size_t>(end - p);
+    const void* lf = n ? std::memchr(p, '\n', n) : nullptr;
+    const char* stop = lf ? static_cast<const char*>(lf) : end;
+    const void* cr = stop > p ? std::memchr(p, '\r', static_cast<std::size_t>(stop - p)) : nullptr;
+    return cr ? static_cast<const char*>(cr) : stop;
   }
   std::size_t pending_bytes() const { return buf_.size(); }
   std::size_t max_line_bytes() const { return max_; }

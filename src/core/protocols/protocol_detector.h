@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "protocols/line_framer.h"
+#include "protocols/line_protocol_trials.h"
 #include "protocols/protocol_registry.h"
 
 namespace lodestone {
@@ -19,15 +20,6 @@ struct DetectorOptions {
   std::size_t min_lines = 3;     // decide as soon as this many lines agree on one protocol
   std::size_t max_lines = 20;    // otherwise decide with what there is after this many lines
   std::size_t max_bytes = 4096;  // or after this many bytes (a binary stream has no lines)
-};
-
-struct Detection {
-  std::optional<ProtocolOptions> protocol;  // nullopt: nothing recognised
-  double confidence = 0.0;                  // 0..1
-  std::string reason;                       // one sentence for the GUI
-  std::size_t lines = 0;                    // lines examined
-  std::size_t matched_lines = 0;            // lines the chosen protocol used
-  std::size_t rejected_lines = 0;           // lines it rejected (banner lines are neither)
 };
 
 // Candidates are tried by running their parsers over the lines; the protocol accepting the most
@@ -58,7 +50,8 @@ class ProtocolDetector {
   DetectorOptions options_;
   LineFramer framer_;
   std::vector<std::uint8_t> bytes_;
-  std::vector<std::string> lines_;
+  LineProtocolTrials trials_;     // the lines so far, each already run through every candidate
+  std::size_t decided_lines_ = 0;  // lines when update_done() last ran the detection
   bool done_ = false;
 };
 

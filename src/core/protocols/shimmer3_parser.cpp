@@ -4,6 +4,7 @@
 #include "protocols/shimmer3_parser.h"
 
 #include <algorithm>
+#include <bit>
 
 #include "protocols/mag_scale.h"
 #include "protocols/shimmer3_commands.h"
@@ -16,6 +17,16 @@ constexpr std::size_t kInquiryHeaderBytes = 9;
 
 double be_int16(const std::uint8_t* p) { return static_cast<std::int16_t>((p[0] << 8) | p[1]); }
 
+bool same_bits(const InertialCalibration& a, const InertialCalibration& b) {
+  const auto same = [](const double* x, const double* y, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i)
+      if (std::bit_cast<std::uint64_t>(x[i]) != std::bit_cast<std::uint64_t>(y[i])) return false;
+    return true;
+  };
+  return same(a.offset.data(), b.offset.data(), 3) && same(a.sensitivity.data(), b.sensitivity.data(), 3) &&
+         same(a.alignment.data(), b.alignment.data(), 9);
+}
+
 }  // namespace
 
 Shimmer3Parser::Shimmer3Parser(Shimmer3Options options)
@@ -23,7 +34,7 @@ Shimmer3Parser::Shimmer3Parser(Shimmer3Options options)
       clock_(8 * std::clamp(options_.timestamp_bytes, 1, 4), shimmer3::kClockHz) {
   options_.timestamp_bytes = std::clamp(options_.timestamp_bytes, 1, 4);
   buf_.reserve(kBufferBytes);
-  set_layout(options_.known_layout);
+  set_layout(options_.known_layout ? &*options_.known_layout : nullptr);
 }
 
 void Shimmer3Parser::reset() {
@@ -31,17 +42,17 @@ void Shimmer3Parser::reset() {
   synced_ = true;
   calibration_.reset();
   clock_.reset();
-  set_layout(options_.known_layout);
+  set_layout(options_.known_layout ? &*options_.known_layout : nullptr);
 }
 
-void Shimmer3Parser::set_layout(const std::optional<Shimmer3Inquiry>& inquiry) {
-  inquiry_.reset();
+void Shimmer3Parser::set_layout(const Shimmer3Inquiry* inquiry) {
   packet_bytes_ = 0;
   mag_offset_ = {-1, -1, -1};
+  bool known = false;
   if (inquiry && inquiry->channels.size() <= static_cast<std::size_t>(Shimmer3Options::kMaxChannels)) {
     std::size_t offset = 1 + static_cast<std::size_t>(options_.timestamp_bytes);
     std::array<int, 3> mag{-1, -1, -1};
-    bool known = true;
+    known = true;
     for (std::uint8_t id : inquiry->channels) {
       const int size = shimmer3::channel_bytes(id);
       if (size == 0) known = false;
@@ -50,28 +61,41 @@ void Shimmer3Parser::set_layout(const std::optional<Shimmer3Inquiry>& inquiry) {
       offset += static_cast<std::size_t>(size);
     }
     if (known) {
-      inquiry_ = inquiry;
       packet_bytes_ = offset;
       mag_offset_ = mag;
     }
   }
+  // Assigned, not reset first: the held layout's channel list is reused for the new one.
+  if (known) inquiry_ = *inquiry;
+  else inquiry_.reset();
   update_mag_calibration();
 }
 
 void Shimmer3Parser::update_mag_calibration() {
+  // Every inquiry response and reset() lands here, almost always with the calibration already in
+  // force; then the inverse below would come out the same (same bits in, same bits out), so the
+  // transform is kept. The datasheet gain is known by its setting alone, the others by value.
+  const bool datasheet = !options_.mag_calibration && !(options_.use_device_calibration && calibration_ &&
+                                                        calibration_->blocks[Shimmer3Calibration::Magnetometer]);
+  const int gain_setting = inquiry_ ? inquiry_->mag_gain_setting() : 1;
+  if (datasheet && mag_transform_ready_ && mag_cal_gain_setting_ == gain_setting) return;
+  InertialCalibration cal;
   if (options_.mag_calibration) {
-    mag_cal_ = *options_.mag_calibration;
-  } else if (options_.use_device_calibration && calibration_ &&
-             calibration_->blocks[Shimmer3Calibration::Magnetometer]) {
-    mag_cal_ = *calibration_->blocks[Shimmer3Calibration::Magnetometer];
+    cal = *options_.mag_calibration;
+  } else if (!datasheet) {
+    cal = *calibration_->blocks[Shimmer3Calibration::Magnetometer];
   } else {
-    const auto gain = shimmer3::lsm303dlhc_mag_gain(inquiry_ ? inquiry_->mag_gain_setting() : 1);
+    const auto gain = shimmer3::lsm303dlhc_mag_gain(gain_setting);
     const shimmer3::MagGain g = gain.value_or(shimmer3::MagGain{});
-    mag_cal_ = InertialCalibration{};
-    mag_cal_.sensitivity = Vec3(g.xy, g.xy, g.z);
+    cal.sensitivity = Vec3(g.xy, g.xy, g.z);
   }
-  mag_transform_ = mag_cal_.usable() ? Eigen::Matrix3d(mag_cal_.transform() * kUtPerGauss)
-                                     : Eigen::Matrix3d(Eigen::Matrix3d::Zero());
+  mag_cal_gain_setting_ = datasheet ? gain_setting : -1;
+  if (mag_transform_ready_ && same_bits(cal, mag_cal_)) return;
+  mag_cal_ = cal;
+  mag_cal_usable_ = mag_cal_.usable();
+  mag_transform_ = mag_cal_usable_ ? Eigen::Matrix3d(mag_cal_.transform() * kUtPerGauss)
+                                   : Eigen::Matrix3d(Eigen::Matrix3d::Zero());
+  mag_transform_ready_ = true;
 }
 
 void Shimmer3Parser::feed(std::span<const std::uint8_t> bytes, double t, ParseOutput& out) {
@@ -138,16 +162,19 @@ std::size_t Shimmer3Parser::process(double t, ParseOutput& out) {
       }
       if (avail < kInquiryHeaderBytes + channels) break;
       const std::uint8_t* p = &buf_[pos];
-      Shimmer3Inquiry q;
-      q.sampling_divisor = static_cast<std::uint16_t>(p[1] | (p[2] << 8));
-      q.config = {p[3], p[4], p[5], p[6]};
-      q.buffer_size = p[8];
-      q.channels.assign(p + kInquiryHeaderBytes, p + kInquiryHeaderBytes + channels);
-      if (!synced_ && !credible_inquiry(q)) {
+      const auto divisor = static_cast<std::uint16_t>(p[1] | (p[2] << 8));
+      const std::span<const std::uint8_t> ids(p + kInquiryHeaderBytes, channels);
+      // Checked on the bytes: junk that merely looks like a response costs no allocation.
+      if (!synced_ && !credible_inquiry(divisor, ids)) {
         garbage();
         continue;
       }
-      set_layout(q);
+      Shimmer3Inquiry q;
+      q.sampling_divisor = divisor;
+      q.config = {p[3], p[4], p[5], p[6]};
+      q.buffer_size = p[8];
+      q.channels.assign(ids.begin(), ids.end());
+      set_layout(&q);
       if (inquiry_) {
         out.events.push_back({t, DeviceEventKind::InquiryResponse});
         ++stats_.records;
@@ -185,11 +212,11 @@ bool Shimmer3Parser::plausible_tick_step(std::uint32_t step) const {
   return false;
 }
 
-bool Shimmer3Parser::credible_inquiry(const Shimmer3Inquiry& q) {
+bool Shimmer3Parser::credible_inquiry(std::uint16_t sampling_divisor, std::span<const std::uint8_t> channels) {
   // What BtStream sends: a non-zero divisor and distinct, defined channel ids.
-  if (q.sampling_divisor == 0 || q.channels.empty()) return false;
+  if (sampling_divisor == 0 || channels.empty()) return false;
   std::array<bool, 256> seen{};
-  for (std::uint8_t id : q.channels) {
+  for (std::uint8_t id : channels) {
     if (shimmer3::channel_bytes(id) == 0 || seen[id]) return false;
     seen[id] = true;
   }
@@ -208,7 +235,7 @@ void Shimmer3Parser::decode_data(const std::uint8_t* p, double t, ParseOutput& o
   RawSample s;
   s.t = ts;
   s.mag = mag_transform_ * (raw - mag_cal_.offset);
-  if (!mag_cal_.usable()) {
+  if (!mag_cal_usable_) {
     stats_.reject(RejectReason::OutOfRange);  // an override calibration that cannot be applied
     return;
   }

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "protocols/device_clock.h"
@@ -68,11 +69,11 @@ class Shimmer3Parser final : public StreamParser {
 
  private:
   std::size_t process(double t, ParseOutput& out);
-  void set_layout(const std::optional<Shimmer3Inquiry>& inquiry);
+  void set_layout(const Shimmer3Inquiry* inquiry);  // null: layout unknown
   void update_mag_calibration();
   void decode_data(const std::uint8_t* p, double t, ParseOutput& out);
   bool plausible_tick_step(std::uint32_t step) const;
-  static bool credible_inquiry(const Shimmer3Inquiry& q);
+  static bool credible_inquiry(std::uint16_t sampling_divisor, std::span<const std::uint8_t> channels);
 
   Shimmer3Options options_;
   std::vector<std::uint8_t> buf_;
@@ -83,6 +84,11 @@ class Shimmer3Parser final : public StreamParser {
   std::array<int, 3> mag_offset_{-1, -1, -1};  // byte offsets of mag X, Y, Z in a data packet
   InertialCalibration mag_cal_;
   Eigen::Matrix3d mag_transform_ = Eigen::Matrix3d::Identity();  // counts -> uT
+  // Derived from mag_cal_ by update_mag_calibration(), not per packet: usable() and the inverse
+  // cost more than decoding a packet.
+  bool mag_cal_usable_ = false;
+  bool mag_transform_ready_ = false;
+  int mag_cal_gain_setting_ = -1;  // mag_cal_ is the datasheet gain of this setting; -1: it is not
   DeviceClock clock_;
 };
 

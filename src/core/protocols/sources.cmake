@@ -19,6 +19,7 @@ set(_lodestone_protocol_sources
   thingy52_decoder.cpp
   gatt_values_decoder.cpp
   protocol_registry.cpp
+  line_protocol_trials.cpp
   protocol_detector.cpp
 )
 set(_lodestone_protocol_relative ${_lodestone_protocol_sources})

@@ -9,4 +9,5 @@ lodestone_gtest(test_core_protocols
   test_shimmer3.cpp
   test_ble_decoders.cpp
   test_protocol_detector.cpp
+  test_line_protocol_trials.cpp
 )
