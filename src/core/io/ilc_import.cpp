@@ -12,6 +12,7 @@
 #include "io/io_error.h"
 #include "io/json_reader.h"
 #include "io/png_info.h"
+#include "io/quaternion_range.h"
 
 namespace lodestone {
 
@@ -141,7 +142,7 @@ Walk parse_ilc_path(std::string_view text, const std::string& source, const std:
     if (const auto i = nearest(rotvec, s.t)) {
       const Vec3& r = rotvec[*i].v;
       const double w = std::sqrt(std::max(0.0, 1.0 - r.squaredNorm()));
-      s.orientation = Eigen::Quaterniond(w, r.x(), r.y(), r.z()).normalized();
+      s.orientation = with_finite_norm(Eigen::Quaterniond(w, r.x(), r.y(), r.z())).normalized();
     }
   }
   walk.sensor_id = info.brand + (info.brand.empty() || info.model.empty() ? "" : " ") + info.model;
@@ -153,39 +154,62 @@ Walk read_ilc_path(const fs::path& file, IlcPathInfo* info) {
   return parse_ilc_path(read_text_file(file), display_path(file), file.stem().string(), info);
 }
 
-SiteData import_ilc_floor(const fs::path& folder) {
-  std::error_code ec;
-  if (!fs::is_directory(folder, ec)) throw IoError(IoError::Kind::NotFound, display_path(folder) + ": no such folder");
+namespace {
 
-  // floor_info.json: {"map_info": {"height": <m>, "width": <m>}}
-  const fs::path info_path = folder / "floor_info.json";
-  const JsonValue info = parse_json(read_text_file(info_path), display_path(info_path));
+// The steps of a floor import, shared by the file and the in-memory entry points so both check
+// the same things in the same order.
+struct FloorSize {
+  double width_m = 0, height_m = 0;
+};
+
+// floor_info.json: {"map_info": {"height": <m>, "width": <m>}}
+FloorSize floor_size(std::string_view json_text, const std::string& source) {
+  const JsonValue info = parse_json(json_text, source);
   const JsonValue* map_info = info.find("map_info");
   const auto dimension = [&](const char* key) {
     const JsonValue* v = map_info ? map_info->find(key) : nullptr;
     const std::optional<double> d = v ? v->number() : std::nullopt;
     if (!d || !(*d > 0) || !std::isfinite(*d)) {
-      throw IoError(IoError::Kind::BadFormat,
-                    display_path(info_path) + ": map_info." + key + " must be a positive number of metres");
+      throw IoError(IoError::Kind::BadFormat, source + ": map_info." + key + " must be a positive number of metres");
     }
     return *d;
   };
-  const double width_m = dimension("width"), height_m = dimension("height");
+  const double width_m = dimension("width");
+  return FloorSize{width_m, dimension("height")};
+}
+
+void set_plan(Site& site, std::vector<std::uint8_t> png, const std::string& source, const FloorSize& floor) {
+  site.plan.image = std::move(png);
+  const std::optional<ImageSize> size = png_size(site.plan.image);
+  if (!size) throw IoError(IoError::Kind::BadFormat, source + ": is not a PNG image");
+  site.plan.image_path = source;
+  site.plan.width_px = size->width;
+  site.plan.height_px = size->height;
+  site.plan.metres_per_pixel = 0.5 * (floor.width_m / size->width + floor.height_m / size->height);
+  site.plan.origin_u_px = 0.0;
+  site.plan.origin_v_px = size->height;
+}
+
+void add_path(SiteData& data, std::string_view text, const std::string& source, const std::string& name) {
+  IlcPathInfo path_info;
+  data.walks.push_back(parse_ilc_path(text, source, name, &path_info));
+  if (data.site.name.empty() && !path_info.site_name.empty()) {
+    data.site.name = path_info.site_name + (path_info.floor_name.empty() ? "" : " " + path_info.floor_name);
+  }
+}
+
+}  // namespace
+
+SiteData import_ilc_floor(const fs::path& folder) {
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) throw IoError(IoError::Kind::NotFound, display_path(folder) + ": no such folder");
+
+  const fs::path info_path = folder / "floor_info.json";
+  const FloorSize floor = floor_size(read_text_file(info_path), display_path(info_path));
 
   SiteData data;
-  Site& site = data.site;
   const fs::path image_path = folder / "floor_image.png";
-  if (fs::exists(image_path, ec)) {
-    site.plan.image = read_binary_file(image_path);
-    const std::optional<ImageSize> size = png_size(site.plan.image);
-    if (!size) throw IoError(IoError::Kind::BadFormat, display_path(image_path) + ": is not a PNG image");
-    site.plan.image_path = display_path(image_path);
-    site.plan.width_px = size->width;
-    site.plan.height_px = size->height;
-    site.plan.metres_per_pixel = 0.5 * (width_m / size->width + height_m / size->height);
-    site.plan.origin_u_px = 0.0;
-    site.plan.origin_v_px = size->height;
-  }
+  if (fs::exists(image_path, ec)) set_plan(data.site, read_binary_file(image_path), display_path(image_path), floor);
 
   const fs::path paths_dir = folder / "path_data_files";
   if (!fs::is_directory(paths_dir, ec))
@@ -196,17 +220,22 @@ SiteData import_ilc_floor(const fs::path& folder) {
   if (ec) throw IoError(IoError::Kind::NotFound, display_path(paths_dir) + ": cannot be listed (" + ec.message() + ")");
   std::sort(files.begin(), files.end());
 
-  for (const fs::path& f : files) {
-    IlcPathInfo path_info;
-    data.walks.push_back(read_ilc_path(f, &path_info));
-    if (site.name.empty() && !path_info.site_name.empty()) {
-      site.name = path_info.site_name + (path_info.floor_name.empty() ? "" : " " + path_info.floor_name);
-    }
-  }
-  if (site.name.empty()) {
+  for (const fs::path& f : files) add_path(data, read_text_file(f), display_path(f), f.stem().string());
+  if (data.site.name.empty()) {
     const fs::path clean = folder.filename().empty() ? folder.parent_path() : folder;  // "F8/" -> "F8"
-    site.name = clean.filename().string();
+    data.site.name = clean.filename().string();
   }
+  return data;
+}
+
+SiteData parse_ilc_floor(std::string_view floor_info_json, const std::optional<std::vector<std::uint8_t>>& floor_image,
+                         const std::vector<IlcPathText>& path_files, const std::string& folder_name) {
+  const FloorSize floor = floor_size(floor_info_json, folder_name + "/floor_info.json");
+  SiteData data;
+  if (floor_image) set_plan(data.site, *floor_image, folder_name + "/floor_image.png", floor);
+  for (const IlcPathText& f : path_files)
+    add_path(data, f.text, folder_name + "/path_data_files/" + f.name + ".txt", f.name);
+  if (data.site.name.empty()) data.site.name = folder_name;
   return data;
 }
 

@@ -3,10 +3,13 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "survey/project.h"
 
@@ -42,5 +45,15 @@ Walk parse_ilc_path(std::string_view text, const std::string& source, const std:
 // at about 0.1 m on either axis. origin_u_px = 0, origin_v_px = height_px.
 // Without floor_image.png the site has no plan (metres_per_pixel 0); walks are still imported.
 SiteData import_ilc_floor(const std::filesystem::path& folder);
+
+// The same import from contents already in memory (the fuzzer and tests): floor_info.json's text,
+// floor_image.png's bytes (nullopt: no image), the path files in name order, and the folder name
+// that names the site when no path file does. Checks and errors as import_ilc_floor, in its order.
+struct IlcPathText {
+  std::string name;  // file stem: the walk name
+  std::string text;
+};
+SiteData parse_ilc_floor(std::string_view floor_info_json, const std::optional<std::vector<std::uint8_t>>& floor_image,
+                         const std::vector<IlcPathText>& path_files, const std::string& folder_name);
 
 }  // namespace lodestone

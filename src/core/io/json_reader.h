@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -18,11 +19,11 @@ class JsonValue {
   using Object = std::vector<JsonMember>;  // in document order; duplicate keys are kept
 
   JsonValue() = default;  // null
-  explicit JsonValue(bool b) : v_(b) {}
-  explicit JsonValue(double d) : v_(d) {}
-  explicit JsonValue(std::string s) : v_(std::move(s)) {}
-  explicit JsonValue(Array a) : v_(std::move(a)) {}
-  explicit JsonValue(Object o) : v_(std::move(o)) {}
+  explicit JsonValue(bool b);
+  explicit JsonValue(double d);
+  explicit JsonValue(std::string s);
+  explicit JsonValue(Array a);
+  explicit JsonValue(Object o);
 
   bool is_null() const { return std::holds_alternative<std::monostate>(v_); }
   // Typed access: nullopt / nullptr when the value has another type.
@@ -42,6 +43,14 @@ struct JsonMember {
   std::string key;
   JsonValue value;
 };
+
+// Defined where JsonMember is complete: building the variant instantiates every alternative's
+// destructor, which clang (with libstdc++) refuses for a vector of an incomplete type.
+inline JsonValue::JsonValue(bool b) : v_(b) {}
+inline JsonValue::JsonValue(double d) : v_(d) {}
+inline JsonValue::JsonValue(std::string s) : v_(std::move(s)) {}
+inline JsonValue::JsonValue(Array a) : v_(std::move(a)) {}
+inline JsonValue::JsonValue(Object o) : v_(std::move(o)) {}
 
 // Parses one JSON document (surrounding whitespace and a UTF-8 BOM allowed). Throws IoError
 // BadFormat "<source>:<line>:<column>: <what>" on any syntax error; nesting is limited to 256 levels.

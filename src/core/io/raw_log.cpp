@@ -147,11 +147,13 @@ RawLog parse_raw_log(std::string_view text, const std::string& source_name, cons
     if (line.front() == '#') {
       if (columns) continue;  // a comment among the data
       if (line_no == 1 && raw) {
-        const auto v = parse_number(line.substr(kRawLogMagic.size()));
+        const std::string_view version = trim(line.substr(kRawLogMagic.size()));
+        const auto v = parse_number(version);
         if (!v || *v < 1 || *v != std::floor(*v))
           throw IoError(IoError::Kind::BadFormat, where + ": unreadable raw-log version");
+        // Named as written: a version beyond int (a damaged line) must not be converted to one.
         if (*v > kRawLogVersion)
-          throw IoError(IoError::Kind::NewerVersion, where + ": raw log version " + std::to_string(int(*v)) +
+          throw IoError(IoError::Kind::NewerVersion, where + ": raw log version " + std::string(version) +
                                                          " is newer than this Lodestone reads (" +
                                                          std::to_string(kRawLogVersion) + ")");
         log.header.version = static_cast<int>(*v);

@@ -9,6 +9,7 @@
 #include "io/csv_reader.h"
 #include "io/file_access.h"
 #include "io/io_error.h"
+#include "io/quaternion_range.h"
 
 namespace lodestone {
 
@@ -26,7 +27,10 @@ std::string_view trim(std::string_view s) {
 // the environment, so printf-style formatting could write "1,5" on a German desktop).
 std::string fmt(double v, int decimals) {
   char buf[64];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
+  // A huge value (1e200 uT, a damaged file) has too many digits for fixed notation; on that
+  // failure the buffer holds no number at all, so write the value with an exponent instead.
+  if (res.ec != std::errc()) res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
 }
 
@@ -124,7 +128,9 @@ Walk parse_walk_csv(std::string_view text, const std::string& source, const Walk
   const std::vector<std::size_t> cq = group({&cols.qw, &cols.qx, &cols.qy, &cols.qz}, "quaternion");
   const std::optional<std::size_t> croom = table.column(cols.room);
 
-  const double yaw = cols.mount_yaw_deg * std::numbers::pi / 180.0;
+  // Reduced to one turn first (exact, and a no-op within one): a huge angle would overflow to inf
+  // on the way to radians and make every orientation NaN.
+  const double yaw = std::fmod(cols.mount_yaw_deg, 360.0) * std::numbers::pi / 180.0;
   const Eigen::Quaterniond mount(Eigen::AngleAxisd(yaw, Vec3::UnitZ()));
 
   Walk walk;
@@ -154,7 +160,7 @@ Walk parse_walk_csv(std::string_view text, const std::string& source, const Walk
     if (!ca.empty()) s.accel = vec(ca);
     if (!cg.empty()) s.gyro = vec(cg);
     if (!cq.empty()) {
-      Eigen::Quaterniond q(num(cq[0]), num(cq[1]), num(cq[2]), num(cq[3]));
+      const Eigen::Quaterniond q = with_finite_norm(Eigen::Quaterniond(num(cq[0]), num(cq[1]), num(cq[2]), num(cq[3])));
       if (q.norm() < 1e-6) bad(table.where(row) + ": quaternion has zero length");
       s.orientation = (q.normalized() * mount).normalized();
     }

@@ -93,6 +93,20 @@ TEST(IlcImport, CountsAndIgnoresOtherTypes) {
   expect_io_error([] { parse_ilc_path("garbage line\n", "p.txt", "p"); }, IoError::Kind::BadFormat, "p.txt:1");
 }
 
+// Found by fuzz_ilc_path: a rotation vector component of 1e199 overflowed the squared norm, and
+// Eigen's normalized() then gave the zero quaternion, which is no rotation.
+TEST(IlcImport, HugeRotationVectorStillGivesAUnitQuaternion) {
+  const Walk w = parse_ilc_path(
+      "1574231131784\tTYPE_ROTATION_VECTOR\t0.1e200\t-016.234848\t2\n"
+      "1574231131784\tTYPE_MAGNETIC_FIELD\t-30.141296\t-19747925\t11.69\t7\n",
+      "p.txt", "p");
+  ASSERT_EQ(w.samples.size(), 1u);
+  ASSERT_TRUE(w.samples[0].orientation.has_value());
+  const Eigen::Quaterniond& q = *w.samples[0].orientation;
+  EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+  EXPECT_NEAR(q.x(), 1.0, 1e-12);  // the huge component is the whole direction
+}
+
 TEST(IlcImport, PngSizeFromHeader) {
   const std::string bytes = test::read_file(kFloor / "floor_image.png");
   const auto size = png_size(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
@@ -239,6 +253,46 @@ TEST(IlcImport, FloorFolderErrors) {
   EXPECT_EQ(s.walks.size(), 1u);
   test::write_file(dir / "floor_image.png", "not a png");
   expect_io_error([&] { import_ilc_floor(dir.path()); }, IoError::Kind::BadFormat, "not a PNG");
+}
+
+// parse_ilc_floor is import_ilc_floor without the files: the same site from the same contents.
+TEST(IlcImport, InMemoryFloorMatchesTheFolderImport) {
+  const SiteData from_folder = import_ilc_floor(kFloor);
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(kFloor / "path_data_files")) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<IlcPathText> paths;
+  for (const auto& f : files) paths.push_back({f.stem().string(), test::read_file(f)});
+  const std::string png = test::read_file(kFloor / "floor_image.png");
+  const SiteData in_memory = parse_ilc_floor(test::read_file(kFloor / "floor_info.json"),
+                                             std::vector<std::uint8_t>(png.begin(), png.end()), paths, "F8");
+  EXPECT_EQ(in_memory.site.name, from_folder.site.name);
+  EXPECT_EQ(in_memory.site.plan.image, from_folder.site.plan.image);
+  EXPECT_EQ(in_memory.site.plan.width_px, from_folder.site.plan.width_px);
+  EXPECT_EQ(in_memory.site.plan.metres_per_pixel, from_folder.site.plan.metres_per_pixel);
+  EXPECT_EQ(in_memory.site.plan.origin_v_px, from_folder.site.plan.origin_v_px);
+  ASSERT_EQ(in_memory.walks.size(), from_folder.walks.size());
+  for (std::size_t i = 0; i < in_memory.walks.size(); ++i) {
+    const Walk &a = in_memory.walks[i], &b = from_folder.walks[i];
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.sensor_id, b.sensor_id);
+    ASSERT_EQ(a.samples.size(), b.samples.size());
+    ASSERT_EQ(a.waypoints.size(), b.waypoints.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) EXPECT_EQ(a.samples[k].mag, b.samples[k].mag);
+  }
+  // Without an image or path files, and with the folder's errors.
+  const SiteData bare = parse_ilc_floor(R"({"map_info": {"height": 10, "width": 20}})", std::nullopt, {}, "F1");
+  EXPECT_EQ(bare.site.name, "F1");
+  EXPECT_FALSE(bare.site.plan.scaled());
+  expect_io_error([] { parse_ilc_floor(R"({"map_info": {"height": 10}})", std::nullopt, {}, "F1"); },
+                  IoError::Kind::BadFormat, "F1/floor_info.json: map_info.width");
+  expect_io_error([] { parse_ilc_floor("{}", std::vector<std::uint8_t>{1, 2}, {}, "F1"); }, IoError::Kind::BadFormat,
+                  "map_info.width");
+  expect_io_error(
+      [] { parse_ilc_floor(R"({"map_info": {"height": 10, "width": 20}})", std::vector<std::uint8_t>{1, 2}, {}, "F1"); },
+      IoError::Kind::BadFormat, "F1/floor_image.png: is not a PNG image");
+  expect_io_error([] { parse_ilc_floor(R"({"map_info": {"height": 1, "width": 2}})", std::nullopt, {{"p", "x\n"}}, "F1"); },
+                  IoError::Kind::BadFormat, "F1/path_data_files/p.txt:1");
 }
 
 }  // namespace

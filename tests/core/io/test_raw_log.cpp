@@ -125,6 +125,15 @@ TEST(RawLog, RejectsUnusableHeaders) {
   expect_io_error([] { read_raw_log("/nonexistent/dir/x.log"); }, IoError::Kind::NotFound);
 }
 
+// Found by fuzz_raw_log: a version beyond int was converted to int for the message (undefined
+// behaviour, UBSan: "outside the range of representable values of type 'int'").
+TEST(RawLog, NamesAVersionBeyondIntAsWritten) {
+  expect_io_error([] { parse_raw_log("# lodestone-raw-log 5986688576525661293\nt,mx,my,mz\n0,1,2,3\n", "big.log"); },
+                  IoError::Kind::NewerVersion, "big.log:1: raw log version 5986688576525661293 is newer");
+  expect_io_error([] { parse_raw_log("# lodestone-raw-log inf\nt,mx,my,mz\n", "inf.log"); },
+                  IoError::Kind::NewerVersion, "version inf is newer");
+}
+
 TEST(RawLog, WriterRefusesAMissingFolder) {
   expect_io_error([] { RawLogWriter w("/nonexistent-lodestone-dir/x.log", {}); }, IoError::Kind::Write);
 }

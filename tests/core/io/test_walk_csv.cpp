@@ -82,6 +82,42 @@ TEST(WalkCsv, RejectsBadInputWithLineNumbers) {
   expect_io_error([] { read_walk_csv("/no/such/walk.csv"); }, IoError::Kind::NotFound, "walk.csv");
 }
 
+// Found by review while writing fuzz_walk_csv: a value too long for fixed notation (1e100 uT)
+// left the message with the unwritten bytes of the number buffer instead of the number.
+TEST(WalkCsv, NamesHugeValuesInMessages) {
+  expect_io_error([] { parse_walk_csv("t,x,y,mx,my,mz\n0,0,0,1e100,0,0\n", "a.csv"); }, IoError::Kind::BadFormat,
+                  "e+100 uT is implausible");
+  expect_io_error([] { parse_walk_csv("t,x,y,mx,my,mz\n1e300,0,0,1,2,3\n0,0,0,1,2,3\n", "a.csv"); },
+                  IoError::Kind::BadFormat, "(0 s after 1e+300 s)");
+}
+
+// Found by fuzz_walk_csv (its fixed column map): a quaternion component of 1e200 overflowed the
+// squared norm, so normalized() gave the zero quaternion instead of a rotation.
+TEST(WalkCsv, HugeQuaternionStillGivesAUnitQuaternion) {
+  WalkCsvOptions o;
+  o.columns = parse_walk_columns("t=time, x=px, y=py, mx=bx, my=by, mz=bz, qw=w, qx=i, qy=j, qz=k");
+  const Walk w = parse_walk_csv("time;px;py;bx;by;bz;w;i;j;k;e\n2;3;1;24;0;30;0;0;01e200;0;ki\n", "q.csv", o);
+  ASSERT_EQ(w.samples.size(), 1u);
+  ASSERT_TRUE(w.samples[0].orientation.has_value());
+  EXPECT_NEAR(w.samples[0].orientation->norm(), 1.0, 1e-12);
+  EXPECT_NEAR(w.samples[0].orientation->y(), 1.0, 1e-12);
+}
+
+// Found by review with fuzz_walk_csv: mount_yaw_deg=1e308 overflowed to inf in radians and made
+// every orientation NaN. A turn more or less is the same mount.
+TEST(WalkCsv, MountYawOfManyTurns) {
+  const std::string csv = "t,x,y,mx,my,mz,qw,qx,qy,qz\n0,0,0,1,2,3,1,0,0,0\n";
+  WalkCsvOptions o;
+  o.columns = parse_walk_columns("mount_yaw_deg=1e308");
+  const Eigen::Quaterniond q = *parse_walk_csv(csv, "m.csv", o).samples[0].orientation;
+  EXPECT_TRUE(std::isfinite(q.w()) && std::isfinite(q.z()));
+  EXPECT_NEAR(q.norm(), 1.0, 1e-12);
+  o.columns = parse_walk_columns("mount_yaw_deg=450");
+  const Eigen::Quaterniond turn = *parse_walk_csv(csv, "m.csv", o).samples[0].orientation;
+  o.columns = parse_walk_columns("mount_yaw_deg=90");
+  EXPECT_TRUE(turn.isApprox(*parse_walk_csv(csv, "m.csv", o).samples[0].orientation, 1e-12));
+}
+
 TEST(WalkCsv, KokSolinPresetAndDetection) {
   EXPECT_TRUE(is_kok_solin_header({"t_s", "tm_s", "x_m", "y_m", "z_m", "xs_m", "ys_m", "zs_m", "qw", "qx", "qy", "qz",
                                    "mx_uT", "my_uT", "mz_uT"}));
