@@ -1,23 +1,29 @@
 # Sources of core/io: the project file and the importers and exporters.
-target_sources(lodestone_core PRIVATE
-  io/file_access.cpp
-  io/json_writer.cpp
-  io/json_reader.cpp
-  io/csv_reader.cpp
-  io/csv_writer.cpp
-  io/sqlite_db.cpp
-  io/sample_blob.cpp
-  io/project_schema.cpp
-  io/project_rows.cpp
-  io/project_positions.cpp
-  io/project_file.cpp
-  io/project_lock.cpp
-  io/project_calibrations.cpp
-  io/project_gp_cache.cpp
-  io/fingerprint_csv.cpp
-  io/walk_csv.cpp
-  io/raw_log.cpp
-  io/png_info.cpp
-  io/ilc_import.cpp
-  io/db_export.cpp
+# The list is also published as a global property so tests/fuzz can build an instrumented copy.
+set(_lodestone_io_sources
+  file_access.cpp
+  json_writer.cpp
+  json_reader.cpp
+  csv_reader.cpp
+  csv_writer.cpp
+  sqlite_db.cpp
+  sample_blob.cpp
+  project_schema.cpp
+  project_rows.cpp
+  project_positions.cpp
+  project_file.cpp
+  project_lock.cpp
+  project_calibrations.cpp
+  project_gp_cache.cpp
+  fingerprint_csv.cpp
+  walk_csv.cpp
+  raw_log.cpp
+  png_info.cpp
+  ilc_import.cpp
+  db_export.cpp
 )
+set(_lodestone_io_relative ${_lodestone_io_sources})
+list(TRANSFORM _lodestone_io_relative PREPEND io/)
+target_sources(lodestone_core PRIVATE ${_lodestone_io_relative})
+list(TRANSFORM _lodestone_io_sources PREPEND ${CMAKE_CURRENT_LIST_DIR}/)
+set_property(GLOBAL PROPERTY LODESTONE_IO_SOURCES ${_lodestone_io_sources})

@@ -1,0 +1,1 @@
+ALTER TABLE sites DROP COLUMN plan_rotation_deg; UPDATE meta SET value = '1' WHERE key = 'schema_version';
