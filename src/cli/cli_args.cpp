@@ -93,6 +93,23 @@ std::optional<std::pair<double, double>> number_pair(const std::string& text) {
   return std::make_pair(a, b);
 }
 
+std::optional<std::vector<double>> number_list(const std::string& text, std::size_t count) {
+  std::vector<double> out;
+  const char* p = text.data();
+  const char* end = text.data() + text.size();
+  while (true) {
+    double v = 0;
+    const auto [next, ec] = std::from_chars(p, end, v);
+    if (ec != std::errc() || !std::isfinite(v)) return std::nullopt;
+    out.push_back(v);
+    if (next == end) break;
+    if (*next != ',') return std::nullopt;
+    p = next + 1;
+  }
+  if (out.size() != count) return std::nullopt;
+  return out;
+}
+
 std::string usage_text(const VerbSpec& spec) {
   std::ostringstream s;
   s << "usage: lodestone-cli " << spec.name << ' ' << spec.synopsis << "\n\n" << spec.summary << "\n";

@@ -53,5 +53,7 @@ std::string usage_text(const VerbSpec& spec);
 // "A:B" as two numbers (--range LO:HI, --db-span A:B); nullopt when it is not of that form. The
 // caller checks what the numbers must satisfy and words the usage error.
 std::optional<std::pair<double, double>> number_pair(const std::string& text);
+// "A,B,C" as exactly `count` finite numbers (--georef LAT,LON,BEARING_DEG); nullopt otherwise.
+std::optional<std::vector<double>> number_list(const std::string& text, std::size_t count);
 
 }  // namespace lodestone::cli

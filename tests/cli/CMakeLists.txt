@@ -47,3 +47,12 @@ add_dependencies(test_cli_images lodestone-cli)
 gtest_discover_tests(test_cli_images DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
 endif()
+
+# GIS exports read by GDAL's ogrinfo/ogr2ogr (skipped without gdal-bin), and reading a held project.
+add_executable(test_cli_gis test_cli_gis.cpp)
+target_link_libraries(test_cli_gis PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cli_gis PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>")
+set_target_properties(test_cli_gis PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+add_dependencies(test_cli_gis lodestone-cli)
+gtest_discover_tests(test_cli_gis DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
+                     ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -32,7 +32,7 @@ inline CliRun run_cli(const std::string& args) {
 
 inline const std::filesystem::path& cli_work_dir() {
   static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("lodestone-cli-images-" + std::to_string(::getpid()));
+    auto d = std::filesystem::temp_directory_path() / ("lodestone-cli-test-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();

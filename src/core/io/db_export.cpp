@@ -1,5 +1,6 @@
 // Site database exports (CSV, JSON, GeoJSON) built on the fingerprint CSV and the JSON writer,
-// plus the local site-metres -> WGS84 projection used by the GeoJSON export.
+// the local site-metres -> WGS84 projection used by the GeoJSON and GeoPackage exports, and the
+// dispatch by format (GeoPackage: io/gpkg_export.cpp).
 #include "io/db_export.h"
 
 #include <algorithm>
@@ -13,6 +14,7 @@
 #include "io/csv_writer.h"
 #include "io/file_access.h"
 #include "io/fingerprint_csv.h"
+#include "io/gpkg_export.h"
 #include "io/json_writer.h"
 
 namespace lodestone {
@@ -31,34 +33,17 @@ void write_components(JsonWriter& w, const ComponentValues& v) {
   w.end_object();
 }
 
-// The stem of a component's column name ("F" of "F_uT"), for the grid's "<C>_mean_uT" columns.
-std::string component_stem(Component c) {
-  std::string col(component_column(c));
-  return col.substr(0, col.size() - 3);
-}
-
-// RFC 7946 section 6.1 allows foreign members: this one tells readers which frame the coordinates
-// are in, and a site without a geo-reference gets a warning that they are not degrees.
+// RFC 7946 section 6.1 allows foreign members: this one tells readers which site and frame the
+// coordinates are from.
 void write_geojson_frame(JsonWriter& w, const Site& s) {
-  w.key("lodestone").begin_object().key("site").value(s.name);
-  if (s.geo) {
-    w.key("coordinates").value("wgs84");
-  } else {
-    w.key("coordinates").value("site-metres")
-        .key("note").value("Coordinates are site metres [x right, y up] from the site origin, not WGS84 "
-                           "longitude/latitude; set a geo-reference on the site to export lon/lat.");
-  }
-  w.end_object();
+  if (!s.geo) throw GeoReferenceRequired(s.name);
+  w.key("lodestone").begin_object().key("site").value(s.name).key("coordinates").value("wgs84").end_object();
 }
 
 void write_geojson_point(JsonWriter& w, const Site& s, const Point2& p) {
+  const LonLat ll = site_to_wgs84(*s.geo, p);
   w.key("geometry").begin_object().key("type").value("Point").key("coordinates").begin_array();
-  if (s.geo) {
-    const LonLat ll = site_to_wgs84(*s.geo, p);
-    w.value(ll.lon_deg).value(ll.lat_deg);
-  } else {
-    w.value(p.x).value(p.y);
-  }
+  w.value(ll.lon_deg).value(ll.lat_deg);
   w.end_array().end_object();
 }
 
@@ -78,11 +63,23 @@ void write_polygon(JsonWriter& w, const Polygon& poly) {
 
 }  // namespace
 
+GeoReferenceRequired::GeoReferenceRequired(const std::string& site_name)
+    : std::invalid_argument("site '" + site_name + "' has no geo-reference, and GeoJSON coordinates are longitude/"
+                            "latitude: give one with --georef LAT,LON,BEARING_DEG (the site origin and the "
+                            "bearing of its +y axis from north) or on the Floor plan page (Geo-reference...), "
+                            "or export --format gpkg, which keeps site metres in a local CRS") {}
+
+std::string component_stem(Component c) {
+  std::string col(component_column(c));
+  return col.substr(0, col.size() - 3);
+}
+
 std::optional<ExportFormat> export_format_from_name(std::string_view name) {
   const std::string n = lower(name);
   if (n == "csv") return ExportFormat::Csv;
   if (n == "json") return ExportFormat::Json;
   if (n == "geojson") return ExportFormat::GeoJson;
+  if (n == "gpkg" || n == "geopackage") return ExportFormat::GeoPackage;
   return std::nullopt;
 }
 
@@ -196,6 +193,7 @@ void export_geojson(std::ostream& out, const SiteData& data) {
 }
 
 void export_grid(std::ostream& out, const Site& site, const FieldGrid& g, ExportFormat format) {
+  if (format == ExportFormat::GeoPackage) throw std::invalid_argument("a GeoPackage is written to a file, not a stream");
   for (const FieldGridLayer& l : g.layers)
     if (l.mean_ut.size() != g.points.size() || l.sd_ut.size() != g.points.size())
       throw std::logic_error("a grid layer does not have one value per point");
@@ -251,6 +249,11 @@ void export_grid(std::ostream& out, const Site& site, const FieldGrid& g, Export
 }
 
 void export_grid(const std::filesystem::path& path, const Site& site, const FieldGrid& grid, ExportFormat format) {
+  if (format == ExportFormat::GeoPackage) {
+    export_grid_gpkg(path, site, grid);
+    return;
+  }
+  if (format == ExportFormat::GeoJson && !site.geo) throw GeoReferenceRequired(site.name);
   write_file_atomically(path, [&](std::ostream& out) { export_grid(out, site, grid, format); });
 }
 
@@ -259,10 +262,17 @@ void export_site(std::ostream& out, const SiteData& site, ExportFormat format) {
     case ExportFormat::Csv: export_csv(out, site); return;
     case ExportFormat::Json: export_json(out, site); return;
     case ExportFormat::GeoJson: export_geojson(out, site); return;
+    case ExportFormat::GeoPackage: break;
   }
+  throw std::invalid_argument("a GeoPackage is written to a file, not a stream");
 }
 
 void export_site(const std::filesystem::path& path, const SiteData& site, ExportFormat format) {
+  if (format == ExportFormat::GeoPackage) {
+    export_gpkg(path, site);
+    return;
+  }
+  if (format == ExportFormat::GeoJson && !site.site.geo) throw GeoReferenceRequired(site.site.name);
   write_file_atomically(path, [&](std::ostream& out) { export_site(out, site, format); });
 }
 

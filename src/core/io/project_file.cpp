@@ -307,7 +307,33 @@ void ProjectFile::store_gp_hyper(const std::string& site_name, Component c, std:
   tx.commit();
 }
 
-Project load_project(const fs::path& path) { return ProjectFile::open(path).load(); }
+Project load_project(const fs::path& path) {
+  try {
+    return ProjectFile::open(path).load();
+  } catch (const ProjectInUseError&) {
+    return read_project_snapshot(path);
+  }
+}
+
+Project read_project_snapshot(const fs::path& path) {
+  check_project_file_header(path);
+  SqliteDb db(path, SqliteDb::Mode::ReadOnly);
+  check_project_meta(db);
+  if (project_schema_needs_upgrade(db))
+    throw IoError(IoError::Kind::NotLodestone,
+                  display_path(path) + ": written by an older Lodestone and open elsewhere; close it there and "
+                                       "open it once in this version to upgrade it");
+  db.exec("BEGIN");
+  try {
+    Project p = read_project_rows(db);
+    read_calibration_details(db, p);
+    db.exec("COMMIT");
+    return p;
+  } catch (...) {
+    db.exec_quietly("ROLLBACK");
+    throw;
+  }
+}
 
 void save_project(const Project& project, const fs::path& path) {
   require_parent_folder(path);

@@ -94,8 +94,14 @@ class ProjectFile {
   std::unique_ptr<Impl> impl_;
 };
 
-// ProjectFile::open(path).load().
+// ProjectFile::open(path).load(); when another process holds the project (a Lodestone window
+// recording into it), read_project_snapshot(path) instead: readers never need the lock.
 Project load_project(const std::filesystem::path& path);
+// Everything committed in the file, read through a read-only SQLite connection without taking the
+// project lock and without writing anything (no WAL switch, no schema upgrade): one consistent
+// snapshot even while the holder commits (WAL). The same format checks as open(); IoError
+// NotLodestone for a file written in an older schema that its holder has not upgraded.
+Project read_project_snapshot(const std::filesystem::path& path);
 // Writes `project` into a new temp file in the same folder, then renames it over `path`: a crash
 // or a full disk never leaves a half-written project (the old file stays intact until the rename).
 // ProjectInUseError when `path` is open elsewhere (replacing it would lose that window's cells).

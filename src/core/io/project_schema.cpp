@@ -227,8 +227,10 @@ void check_project_meta(SqliteDb& db) {
   }
 }
 
+bool project_schema_needs_upgrade(SqliteDb& db) { return !has_column(db, "sites", "plan_rotation_deg"); }
+
 void upgrade_project_schema(SqliteDb& db) {
-  if (has_column(db, "sites", "plan_rotation_deg")) return;  // schema 2 or a newer one that has it
+  if (!project_schema_needs_upgrade(db)) return;  // schema 2 or a newer one that has it
   SqliteTransaction tx(db);
   db.exec("ALTER TABLE sites ADD COLUMN plan_rotation_deg REAL NOT NULL DEFAULT 0");
   // Only ever raised: a newer file readable by this build keeps its own number.

@@ -27,6 +27,10 @@ void create_project_schema(SqliteDb& db);
 // already has everything is not written.
 void upgrade_project_schema(SqliteDb& db);
 
+// True when upgrade_project_schema() would write (an older schema): a read-only reader refuses
+// such a file rather than misread it.
+bool project_schema_needs_upgrade(SqliteDb& db);
+
 // Sets min_reader_version from the content (see above). Call inside the transaction that wrote
 // a site row.
 void update_min_reader_version(SqliteDb& db);

@@ -21,6 +21,8 @@ set(_lodestone_io_sources
   png_info.cpp
   ilc_import.cpp
   db_export.cpp
+  gpkg_writer.cpp
+  gpkg_export.cpp
 )
 set(_lodestone_io_relative ${_lodestone_io_sources})
 list(TRANSFORM _lodestone_io_relative PREPEND io/)

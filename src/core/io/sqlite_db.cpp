@@ -15,14 +15,15 @@ namespace lodestone {
 // ---- SqliteDb ----
 
 SqliteDb::SqliteDb(const std::filesystem::path& path, Mode mode) : label_(display_path(path)) {
-  const int flags = SQLITE_OPEN_READWRITE | (mode == Mode::Create ? SQLITE_OPEN_CREATE : 0);
+  const int flags = mode == Mode::ReadOnly ? SQLITE_OPEN_READONLY
+                                           : SQLITE_OPEN_READWRITE | (mode == Mode::Create ? SQLITE_OPEN_CREATE : 0);
   const std::string name = display_path(path);
   const int rc = sqlite3_open_v2(name.c_str(), &db_, flags, nullptr);
   if (rc != SQLITE_OK) {
     std::string msg = db_ ? sqlite3_errmsg(db_) : sqlite3_errstr(rc);
     sqlite3_close_v2(db_);
     db_ = nullptr;
-    const IoError::Kind kind = mode == Mode::OpenExisting && rc == SQLITE_CANTOPEN ? IoError::Kind::NotFound
+    const IoError::Kind kind = mode != Mode::Create && rc == SQLITE_CANTOPEN ? IoError::Kind::NotFound
                                                                                  : IoError::Kind::Write;
     throw IoError(kind, label_ + ": cannot open (" + msg + ")");
   }

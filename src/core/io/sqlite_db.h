@@ -58,8 +58,10 @@ class SqliteStatement {
 
 class SqliteDb {
  public:
-  enum class Mode { OpenExisting, Create };
-  // Throws IoError (NotFound for a missing file with OpenExisting, else Corrupt/Write).
+  // ReadOnly: an existing file, never written (a reader beside the process that holds the project;
+  // SQLite's WAL lets it read a consistent snapshot while the writer commits).
+  enum class Mode { OpenExisting, Create, ReadOnly };
+  // Throws IoError (NotFound for a missing file with OpenExisting or ReadOnly, else Corrupt/Write).
   SqliteDb(const std::filesystem::path& path, Mode mode);
   SqliteDb(SqliteDb&& other) noexcept;
   SqliteDb& operator=(SqliteDb&& other) noexcept;

@@ -8,5 +8,6 @@ lodestone_gtest(test_core_io
   test_walk_csv.cpp
   test_ilc_import.cpp
   test_db_export.cpp
+  test_gpkg_export.cpp
   test_raw_log.cpp
 )

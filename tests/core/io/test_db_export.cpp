@@ -1,5 +1,6 @@
 // Site database exports: CSV equals the fingerprint CSV, JSON and GeoJSON parse back with the
-// expected structure, and the WGS84 projection puts points where geometry says.
+// expected structure, GeoJSON needs a geo-reference, and the WGS84 projection puts points where
+// geometry says.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,6 +44,8 @@ TEST(DbExport, FormatNames) {
   EXPECT_FALSE(export_format_from_name("xml").has_value());
   EXPECT_EQ(export_format_for_path("a/b.json"), ExportFormat::Json);
   EXPECT_EQ(export_format_for_path("x.geojson"), ExportFormat::GeoJson);
+  EXPECT_EQ(export_format_for_path("x.gpkg"), ExportFormat::GeoPackage);
+  EXPECT_EQ(export_format_from_name("GeoPackage"), ExportFormat::GeoPackage);
   EXPECT_FALSE(export_format_for_path("noext").has_value());
 }
 
@@ -82,35 +85,38 @@ TEST(DbExport, JsonHasSiteRoomsAndFingerprints) {
   EXPECT_EQ(fps[0].find("mean")->object()->size(), 7u);
 }
 
-TEST(DbExport, GeoJsonInSiteMetresCarriesANote) {
+TEST(DbExport, GeoJsonRefusesASiteWithoutGeoReference) {
+  // RFC 7946 coordinates are lon/lat: site metres there would put the building in the wrong place.
   std::ostringstream out;
-  export_geojson(out, make_site(false));
-  const JsonValue v = parse_json(out.str(), "export.geojson");
-  EXPECT_EQ(*v.find("type")->string(), "FeatureCollection");
-  EXPECT_EQ(*v.find("lodestone")->find("coordinates")->string(), "site-metres");
-  EXPECT_NE(v.find("lodestone")->find("note"), nullptr);
-  const auto& features = *v.find("features")->array();
-  ASSERT_EQ(features.size(), 2u);
-  const JsonValue& f = features[0];
-  EXPECT_EQ(*f.find("type")->string(), "Feature");
-  EXPECT_EQ(*f.find("geometry")->find("type")->string(), "Point");
-  const auto& c = *f.find("geometry")->find("coordinates")->array();
-  ASSERT_EQ(c.size(), 2u);
-  EXPECT_EQ(*c[0].number(), 1.5);
-  EXPECT_EQ(*c[1].number(), 2.5);
-  const JsonValue* props = f.find("properties");
-  EXPECT_EQ(*props->find("room")->string(), "R1");
-  EXPECT_EQ(*props->find("n")->number(), 50);
-  for (const char* k : {"X_uT", "Y_uT", "Z_uT", "F_uT", "Hp_uT", "V_uT", "H_uT"}) EXPECT_NE(props->find(k), nullptr) << k;
-  EXPECT_TRUE(features[1].find("properties")->find("H_uT")->is_null());
+  try {
+    export_geojson(out, make_site(false));
+    FAIL() << "exported GeoJSON without a geo-reference";
+  } catch (const GeoReferenceRequired& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("Lab \"B\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("--georef LAT,LON,BEARING_DEG"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("gpkg"), std::string::npos) << msg;
+  }
+  test::TempDir dir;
+  EXPECT_THROW(export_site(dir / "x.geojson", make_site(false), ExportFormat::GeoJson), GeoReferenceRequired);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.geojson"));
 }
 
 TEST(DbExport, GeoJsonInWgs84WhenGeoReferenced) {
   std::ostringstream out;
   export_geojson(out, make_site(true));
   const JsonValue v = parse_json(out.str(), "export.geojson");
+  EXPECT_EQ(*v.find("type")->string(), "FeatureCollection");
   EXPECT_EQ(*v.find("lodestone")->find("coordinates")->string(), "wgs84");
-  const auto& c = *(*v.find("features")->array())[1].find("geometry")->find("coordinates")->array();
+  const auto& features = *v.find("features")->array();
+  ASSERT_EQ(features.size(), 2u);
+  EXPECT_EQ(*features[0].find("geometry")->find("type")->string(), "Point");
+  const JsonValue* props = features[0].find("properties");
+  EXPECT_EQ(*props->find("room")->string(), "R1");
+  EXPECT_EQ(*props->find("n")->number(), 50);
+  for (const char* k : {"X_uT", "Y_uT", "Z_uT", "F_uT", "Hp_uT", "V_uT", "H_uT"}) EXPECT_NE(props->find(k), nullptr) << k;
+  EXPECT_TRUE(features[1].find("properties")->find("H_uT")->is_null());
+  const auto& c = *features[1].find("geometry")->find("coordinates")->array();
   // 100 m east at 60 N: 100 / (6394209 * cos 60deg) rad = 0.0017921 deg of longitude.
   EXPECT_NEAR(*c[0].number(), 25.0 + 0.0017921, 2e-6);
   EXPECT_NEAR(*c[1].number(), 60.0, 1e-9);
