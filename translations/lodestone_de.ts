@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="de_DE">
 <context>
+    <name>DatabaseExport</name>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</source>
+        <translation>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <source>fingerprints</source>
+        <translation>Fingerabdrücke</translation>
+    </message>
+    <message>
+        <source>No site is open.</source>
+        <translation>Kein Standort ist geöffnet.</translation>
+    </message>
+    <message>
+        <source>%1: choose a file ending in .csv, .json, .geojson or .gpkg.</source>
+        <translation>%1: Wählen Sie eine Datei mit der Endung .csv, .json, .geojson oder .gpkg.</translation>
+    </message>
+    <message>
+        <source>%1 has no geo-reference, and GeoJSON coordinates are longitude and latitude. Set one on the Floor plan page (Geo-reference…), or export as GeoPackage, which keeps the site&apos;s metres.</source>
+        <translation>%1 hat keine Georeferenz, und GeoJSON-Koordinaten sind Längen- und Breitengrade. Legen Sie eine auf der Seite Grundriss fest (Georeferenz…) oder exportieren Sie als GeoPackage, das die Meter des Standorts beibehält.</translation>
+    </message>
+    <message>
+        <source>Exported 1 fingerprint of %1 to %2.</source>
+        <translation>1 Fingerabdruck von %1 nach %2 exportiert.</translation>
+    </message>
+    <message>
+        <source>Exported %1 fingerprints of %2 to %3.</source>
+        <translation>%1 Fingerabdrücke von %2 nach %3 exportiert.</translation>
+    </message>
+</context>
+<context>
     <name>HeatmapExport</name>
     <message>
         <source>%1 could not be written (check the folder exists and is writable).</source>
@@ -774,6 +805,14 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
         <source>Axis: click a point in the direction the site&apos;s +x axis runs from the origin.</source>
         <translation>Achse: einen Punkt in der Richtung anklicken, in der die +x-Achse des Standorts vom Ursprung aus verläuft.</translation>
     </message>
+    <message>
+        <source>Geo-reference…</source>
+        <translation>Georeferenz…</translation>
+    </message>
+    <message>
+        <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
+        <translation>Breiten- und Längengrad des Standortursprungs und die Richtung von +y, für GIS-Exporte</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>
@@ -784,6 +823,33 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::app::GeoReferenceDialog</name>
+    <message>
+        <source>Geo-reference %1</source>
+        <translation>Georeferenz von %1</translation>
+    </message>
+    <message>
+        <source>Place the site on the globe so GeoJSON and GeoPackage exports are in longitude and latitude (WGS 84). Give the latitude and longitude of the site origin (x = 0, y = 0) and the bearing of the site&apos;s +y axis, in degrees clockwise from north.</source>
+        <translation>Platzieren Sie den Standort auf dem Globus, damit GeoJSON- und GeoPackage-Exporte in Längen- und Breitengrad (WGS 84) vorliegen. Geben Sie Breiten- und Längengrad des Standortursprungs (x = 0, y = 0) und die Richtung der +y-Achse des Standorts an, in Grad im Uhrzeigersinn von Norden.</translation>
+    </message>
+    <message>
+        <source>Origin latitude:</source>
+        <translation>Breitengrad des Ursprungs:</translation>
+    </message>
+    <message>
+        <source>Origin longitude:</source>
+        <translation>Längengrad des Ursprungs:</translation>
+    </message>
+    <message>
+        <source>Bearing of +y:</source>
+        <translation>Richtung von +y:</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Georeferenz entfernen</translation>
     </message>
 </context>
 <context>
@@ -1270,6 +1336,30 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
     <message>
         <source>Site %1 — %2 fingerprints</source>
         <translation>Standort %1 — %2 Fingerabdrücke</translation>
+    </message>
+    <message>
+        <source>&amp;Export database…</source>
+        <translation>Datenbank &amp;exportieren…</translation>
+    </message>
+    <message>
+        <source>Write the current site&apos;s fingerprints as CSV, JSON, GeoJSON or GeoPackage</source>
+        <translation>Die Fingerabdrücke des aktuellen Standorts als CSV, JSON, GeoJSON oder GeoPackage schreiben</translation>
+    </message>
+    <message>
+        <source>Cannot export the database</source>
+        <translation>Die Datenbank kann nicht exportiert werden</translation>
+    </message>
+    <message>
+        <source>The project has no site.</source>
+        <translation>Das Projekt hat keinen Standort.</translation>
+    </message>
+    <message>
+        <source>Export database</source>
+        <translation>Datenbank exportieren</translation>
+    </message>
+    <message>
+        <source>Database exported</source>
+        <translation>Datenbank exportiert</translation>
     </message>
 </context>
 <context>
@@ -3452,6 +3542,26 @@ beste zuerst nummeriert und mindestens 1 m voneinander entfernt; ihnen folgen od
     <message>
         <source>The new axis direction could not be recorded.</source>
         <translation>Die neue Achsrichtung konnte nicht gespeichert werden.</translation>
+    </message>
+    <message>
+        <source>The latitude must be between -89° and 89°.</source>
+        <translation>Der Breitengrad muss zwischen -89° und 89° liegen.</translation>
+    </message>
+    <message>
+        <source>The longitude must be between -180° and 180°.</source>
+        <translation>Der Längengrad muss zwischen -180° und 180° liegen.</translation>
+    </message>
+    <message>
+        <source>The bearing must be a number of degrees.</source>
+        <translation>Die Richtung muss eine Gradzahl sein.</translation>
+    </message>
+    <message>
+        <source>Set geo-reference</source>
+        <translation>Georeferenz festlegen</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Georeferenz entfernen</translation>
     </message>
 </context>
 <context>

@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="fr_FR">
 <context>
+    <name>DatabaseExport</name>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</source>
+        <translation>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <source>fingerprints</source>
+        <translation>empreintes</translation>
+    </message>
+    <message>
+        <source>No site is open.</source>
+        <translation>Aucun site n&apos;est ouvert.</translation>
+    </message>
+    <message>
+        <source>%1: choose a file ending in .csv, .json, .geojson or .gpkg.</source>
+        <translation>%1 : choisissez un fichier se terminant par .csv, .json, .geojson ou .gpkg.</translation>
+    </message>
+    <message>
+        <source>%1 has no geo-reference, and GeoJSON coordinates are longitude and latitude. Set one on the Floor plan page (Geo-reference…), or export as GeoPackage, which keeps the site&apos;s metres.</source>
+        <translation>%1 n&apos;a pas de géoréférence, et les coordonnées GeoJSON sont des longitudes et latitudes. Définissez-en une sur la page Plan d&apos;étage (Géoréférence…), ou exportez en GeoPackage, qui garde les mètres du site.</translation>
+    </message>
+    <message>
+        <source>Exported 1 fingerprint of %1 to %2.</source>
+        <translation>1 empreinte de %1 exportée vers %2.</translation>
+    </message>
+    <message>
+        <source>Exported %1 fingerprints of %2 to %3.</source>
+        <translation>%1 empreintes de %2 exportées vers %3.</translation>
+    </message>
+</context>
+<context>
     <name>HeatmapExport</name>
     <message>
         <source>%1 could not be written (check the folder exists and is writable).</source>
@@ -774,6 +805,14 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
         <source>Axis: click a point in the direction the site&apos;s +x axis runs from the origin.</source>
         <translation>Axe&#xa0;: cliquez sur un point dans la direction de l&apos;axe +x du site à partir de l&apos;origine.</translation>
     </message>
+    <message>
+        <source>Geo-reference…</source>
+        <translation>Géoréférence…</translation>
+    </message>
+    <message>
+        <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
+        <translation>Latitude et longitude de l&apos;origine du site et azimut de +y, pour les exports SIG</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>
@@ -784,6 +823,33 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::app::GeoReferenceDialog</name>
+    <message>
+        <source>Geo-reference %1</source>
+        <translation>Géoréférence de %1</translation>
+    </message>
+    <message>
+        <source>Place the site on the globe so GeoJSON and GeoPackage exports are in longitude and latitude (WGS 84). Give the latitude and longitude of the site origin (x = 0, y = 0) and the bearing of the site&apos;s +y axis, in degrees clockwise from north.</source>
+        <translation>Placez le site sur le globe pour que les exports GeoJSON et GeoPackage soient en longitude et latitude (WGS 84). Indiquez la latitude et la longitude de l&apos;origine du site (x = 0, y = 0) et l&apos;azimut de l&apos;axe +y du site, en degrés dans le sens horaire depuis le nord.</translation>
+    </message>
+    <message>
+        <source>Origin latitude:</source>
+        <translation>Latitude de l&apos;origine :</translation>
+    </message>
+    <message>
+        <source>Origin longitude:</source>
+        <translation>Longitude de l&apos;origine :</translation>
+    </message>
+    <message>
+        <source>Bearing of +y:</source>
+        <translation>Azimut de +y :</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Supprimer la géoréférence</translation>
     </message>
 </context>
 <context>
@@ -1270,6 +1336,30 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
     <message>
         <source>Site %1 — %2 fingerprints</source>
         <translation>Site %1 — %2 empreintes</translation>
+    </message>
+    <message>
+        <source>&amp;Export database…</source>
+        <translation>&amp;Exporter la base de données…</translation>
+    </message>
+    <message>
+        <source>Write the current site&apos;s fingerprints as CSV, JSON, GeoJSON or GeoPackage</source>
+        <translation>Écrire les empreintes du site courant en CSV, JSON, GeoJSON ou GeoPackage</translation>
+    </message>
+    <message>
+        <source>Cannot export the database</source>
+        <translation>Impossible d&apos;exporter la base de données</translation>
+    </message>
+    <message>
+        <source>The project has no site.</source>
+        <translation>Le projet n&apos;a aucun site.</translation>
+    </message>
+    <message>
+        <source>Export database</source>
+        <translation>Exporter la base de données</translation>
+    </message>
+    <message>
+        <source>Database exported</source>
+        <translation>Base de données exportée</translation>
     </message>
 </context>
 <context>
@@ -3452,6 +3542,26 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     <message>
         <source>The new axis direction could not be recorded.</source>
         <translation>La nouvelle direction de l&apos;axe n&apos;a pas pu être enregistrée.</translation>
+    </message>
+    <message>
+        <source>The latitude must be between -89° and 89°.</source>
+        <translation>La latitude doit être comprise entre -89° et 89°.</translation>
+    </message>
+    <message>
+        <source>The longitude must be between -180° and 180°.</source>
+        <translation>La longitude doit être comprise entre -180° et 180°.</translation>
+    </message>
+    <message>
+        <source>The bearing must be a number of degrees.</source>
+        <translation>L&apos;azimut doit être un nombre de degrés.</translation>
+    </message>
+    <message>
+        <source>Set geo-reference</source>
+        <translation>Définir la géoréférence</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Supprimer la géoréférence</translation>
     </message>
 </context>
 <context>

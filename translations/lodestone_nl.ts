@@ -2,6 +2,37 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="nl_NL">
 <context>
+    <name>DatabaseExport</name>
+    <message>
+        <source>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</source>
+        <translation>CSV (*.csv);;JSON (*.json);;GeoJSON (*.geojson);;GeoPackage (*.gpkg)</translation>
+    </message>
+    <message>
+        <source>fingerprints</source>
+        <translation>vingerafdrukken</translation>
+    </message>
+    <message>
+        <source>No site is open.</source>
+        <translation>Er is geen locatie geopend.</translation>
+    </message>
+    <message>
+        <source>%1: choose a file ending in .csv, .json, .geojson or .gpkg.</source>
+        <translation>%1: kies een bestand dat eindigt op .csv, .json, .geojson of .gpkg.</translation>
+    </message>
+    <message>
+        <source>%1 has no geo-reference, and GeoJSON coordinates are longitude and latitude. Set one on the Floor plan page (Geo-reference…), or export as GeoPackage, which keeps the site&apos;s metres.</source>
+        <translation>%1 heeft geen georeferentie, en GeoJSON-coördinaten zijn lengte- en breedtegraad. Stel er een in op de pagina Plattegrond (Georeferentie…), of exporteer als GeoPackage, dat de meters van de locatie behoudt.</translation>
+    </message>
+    <message>
+        <source>Exported 1 fingerprint of %1 to %2.</source>
+        <translation>1 vingerafdruk van %1 geëxporteerd naar %2.</translation>
+    </message>
+    <message>
+        <source>Exported %1 fingerprints of %2 to %3.</source>
+        <translation>%1 vingerafdrukken van %2 geëxporteerd naar %3.</translation>
+    </message>
+</context>
+<context>
     <name>HeatmapExport</name>
     <message>
         <source>%1 could not be written (check the folder exists and is writable).</source>
@@ -774,6 +805,14 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
         <source>Axis: click a point in the direction the site&apos;s +x axis runs from the origin.</source>
         <translation>As: klik op een punt in de richting waarin de +x-as van de locatie vanaf de oorsprong loopt.</translation>
     </message>
+    <message>
+        <source>Geo-reference…</source>
+        <translation>Georeferentie…</translation>
+    </message>
+    <message>
+        <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
+        <translation>Breedte- en lengtegraad van de oorsprong van de locatie en de richting van +y, voor GIS-exports</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>
@@ -784,6 +823,33 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
     <message>
         <source>%1 cm</source>
         <translation>%1 cm</translation>
+    </message>
+</context>
+<context>
+    <name>lodestone::app::GeoReferenceDialog</name>
+    <message>
+        <source>Geo-reference %1</source>
+        <translation>Georeferentie van %1</translation>
+    </message>
+    <message>
+        <source>Place the site on the globe so GeoJSON and GeoPackage exports are in longitude and latitude (WGS 84). Give the latitude and longitude of the site origin (x = 0, y = 0) and the bearing of the site&apos;s +y axis, in degrees clockwise from north.</source>
+        <translation>Plaats de locatie op de aardbol, zodat GeoJSON- en GeoPackage-exports in lengte- en breedtegraad (WGS 84) zijn. Geef de breedte- en lengtegraad van de oorsprong van de locatie (x = 0, y = 0) en de richting van de +y-as van de locatie, in graden met de klok mee vanaf het noorden.</translation>
+    </message>
+    <message>
+        <source>Origin latitude:</source>
+        <translation>Breedtegraad oorsprong:</translation>
+    </message>
+    <message>
+        <source>Origin longitude:</source>
+        <translation>Lengtegraad oorsprong:</translation>
+    </message>
+    <message>
+        <source>Bearing of +y:</source>
+        <translation>Richting van +y:</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Georeferentie verwijderen</translation>
     </message>
 </context>
 <context>
@@ -1270,6 +1336,30 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
     <message>
         <source>Site %1 — %2 fingerprints</source>
         <translation>Locatie %1 — %2 vingerafdrukken</translation>
+    </message>
+    <message>
+        <source>&amp;Export database…</source>
+        <translation>Database &amp;exporteren…</translation>
+    </message>
+    <message>
+        <source>Write the current site&apos;s fingerprints as CSV, JSON, GeoJSON or GeoPackage</source>
+        <translation>De vingerafdrukken van de huidige locatie schrijven als CSV, JSON, GeoJSON of GeoPackage</translation>
+    </message>
+    <message>
+        <source>Cannot export the database</source>
+        <translation>Kan de database niet exporteren</translation>
+    </message>
+    <message>
+        <source>The project has no site.</source>
+        <translation>Het project heeft geen locatie.</translation>
+    </message>
+    <message>
+        <source>Export database</source>
+        <translation>Database exporteren</translation>
+    </message>
+    <message>
+        <source>Database exported</source>
+        <translation>Database geëxporteerd</translation>
     </message>
 </context>
 <context>
@@ -3452,6 +3542,26 @@ genummerd van best naar minder goed en minstens 1 m uit elkaar; volg ze of niet<
     <message>
         <source>The new axis direction could not be recorded.</source>
         <translation>De nieuwe asrichting kon niet worden vastgelegd.</translation>
+    </message>
+    <message>
+        <source>The latitude must be between -89° and 89°.</source>
+        <translation>De breedtegraad moet tussen -89° en 89° liggen.</translation>
+    </message>
+    <message>
+        <source>The longitude must be between -180° and 180°.</source>
+        <translation>De lengtegraad moet tussen -180° en 180° liggen.</translation>
+    </message>
+    <message>
+        <source>The bearing must be a number of degrees.</source>
+        <translation>De richting moet een aantal graden zijn.</translation>
+    </message>
+    <message>
+        <source>Set geo-reference</source>
+        <translation>Georeferentie instellen</translation>
+    </message>
+    <message>
+        <source>Remove geo-reference</source>
+        <translation>Georeferentie verwijderen</translation>
     </message>
 </context>
 <context>

@@ -9,6 +9,7 @@ add_library(lodestone_gui STATIC
   floor_plan_page.cpp
   floor_plan_view.cpp
   floor_plan_tools.cpp
+  geo_reference_dialog.cpp
   floor_plan_floors.cpp
   plan_axes_item.cpp
   heatmap_export.cpp

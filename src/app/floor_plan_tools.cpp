@@ -27,6 +27,7 @@
 
 #include "floor_plan_model.h"
 #include "floor_plan_view.h"
+#include "geo_reference_dialog.h"
 #include "plan_axes_item.h"
 #include "plan_editor.h"
 #include "project_model.h"
@@ -84,6 +85,11 @@ QWidget* FloorPlanTools::buildToolRow() {
                          : tr("A PNG or JPEG image (this build cannot read PDF: export the page as PNG)"));
   connect(import, &QPushButton::clicked, this, &FloorPlanTools::importPlan);
   row->addWidget(import);
+  auto* geo = new QPushButton(tr("Geo-reference\u2026"), bar);
+  geo->setObjectName(QStringLiteral("geoReferenceButton"));
+  geo->setToolTip(tr("Latitude and longitude of the site origin and the bearing of +y, for GIS exports"));
+  connect(geo, &QPushButton::clicked, this, &FloorPlanTools::editGeoReference);
+  row->addWidget(geo);
   row->addSpacing(8);
 
   tools_ = new QButtonGroup(this);
@@ -347,6 +353,15 @@ void FloorPlanTools::cancelShape() {
   help_->setText(instructions());
   updateScaleCheck();
   updatePreview();
+}
+
+void FloorPlanTools::editGeoReference() {
+  const lodestone::SiteData* sd = project_->currentSite();
+  if (!sd) return;
+  GeoReferenceDialog dialog(QString::fromStdString(sd->site.name), sd->site.geo, this);
+  if (dialog.exec() != QDialog::Accepted) return;
+  QString error;
+  report(editor_->setGeoReference(dialog.geoReference(), &error), error);
 }
 
 void FloorPlanTools::report(bool ok, const QString& error) {

@@ -58,6 +58,7 @@ class FloorPlanTools : public QWidget {
   void applyScale();    // uses the two clicked points and the typed distance
   void finishShape();   // closes the room being drawn
   void cancelShape();
+  void editGeoReference();  // the Geo-reference dialog, applied as one undo step
 
  signals:
   void failed(const QString& message);  // the page shows it in a dialog

@@ -5,6 +5,7 @@
 #include <QActionGroup>
 #include <QApplication>
 #include <QComboBox>
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -18,6 +19,7 @@
 #include <QToolBar>
 
 #include "calibration_page.h"
+#include "database_export.h"
 #include "evaluation_page.h"
 #include "floor_plan_page.h"
 #include "language.h"
@@ -98,6 +100,10 @@ void MainWindow::buildMenus() {
   open->setShortcut(QKeySequence::Open);
   QAction* saveAs = file->addAction(tr("Save &As\u2026"), this, &MainWindow::saveAs);
   saveAs->setShortcut(QKeySequence::SaveAs);
+  file->addSeparator();
+  QAction* exportDb = file->addAction(tr("&Export database\u2026"), this, &MainWindow::exportDatabase);
+  exportDb->setObjectName(QStringLiteral("exportDatabaseAction"));
+  exportDb->setStatusTip(tr("Write the current site's fingerprints as CSV, JSON, GeoJSON or GeoPackage"));
   if (!models::ProjectModel::canReadWriteFiles()) {
     const QString why = tr("This build of Lodestone cannot read or write project files.");
     for (QAction* a : {open, saveAs}) {
@@ -157,11 +163,47 @@ void MainWindow::open() {
 }
 
 void MainWindow::saveAs() {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save project as"), project_->filePath(), fileFilter());
+  // The demo lives in a hidden application folder: propose the documents (or last-used) folder.
+  const QString name = QFileInfo(project_->filePath()).fileName();
+  const QString proposed = QDir(models::proposedSaveFolder())
+                               .filePath(name.isEmpty() ? project_->projectName() + QStringLiteral(".lodestone") : name);
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project as"), proposed, fileFilter());
   if (path.isEmpty()) return;
   if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".lodestone");
   QString error;
-  if (!project_->saveFile(path, &error)) showError(tr("Cannot save project"), error);
+  if (!project_->saveFile(path, &error)) {
+    showError(tr("Cannot save project"), error);
+    return;
+  }
+  models::rememberSaveFolder(path);
+}
+
+void MainWindow::exportDatabase() {
+  if (project_->currentSiteIndex() < 0) {
+    showError(tr("Cannot export the database"), tr("The project has no site."));
+    return;
+  }
+  const QString filters = models::databaseExportFilter();
+  QString filter = filters.section(QStringLiteral(";;"), 0, 0);
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export database"),
+                                                    models::proposedExportPath(project_->currentSiteName(), filter),
+                                                    filters, &filter);
+  if (path.isEmpty()) return;
+  QString message, error;
+  if (!exportDatabaseTo(path, filter, &message, &error)) {
+    showError(tr("Cannot export the database"), error);
+    return;
+  }
+  QMessageBox::information(this, tr("Database exported"), message);
+}
+
+bool MainWindow::exportDatabaseTo(const QString& path, const QString& filter, QString* message, QString* error) {
+  QString text, why;
+  const bool ok = models::exportSiteDatabase(*project_, project_->currentSiteIndex(), path, filter, &text, &why);
+  if (ok) statusBar()->showMessage(text, 10000);
+  if (message) *message = text;
+  if (error) *error = why;
+  return ok;
 }
 
 void MainWindow::updateSites() {

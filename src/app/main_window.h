@@ -1,5 +1,5 @@
-// MainWindow: a side list of workflow pages over a QStackedWidget, the File menu, a site selector
-// and a status bar with the site and its fingerprint count. Pages plug in with addPage().
+// MainWindow: a side list of workflow pages over a QStackedWidget, the File menu (open, save as,
+// export the database), a site selector and a status bar with the site and its fingerprint count. Pages plug in with addPage().
 #pragma once
 
 #include <QMainWindow>
@@ -38,10 +38,16 @@ class MainWindow : public QMainWindow {
   // Opens a project file; on failure explains why in a message box and keeps the current project.
   bool openFile(const QString& path);
   void showError(const QString& title, const QString& message);
+  // File > Export database... without the file dialog: the current site to `path` (format by
+  // extension, else by `filter`). True with the confirmation naming the file in the status bar
+  // (and in *message); false with the reason in *error.
+  bool exportDatabaseTo(const QString& path, const QString& filter, QString* message = nullptr,
+                        QString* error = nullptr);
 
  private slots:
   void open();
   void saveAs();
+  void exportDatabase();
   void updateSites();
   void updateStatus();
 

@@ -3,6 +3,7 @@
 add_library(lodestone_models STATIC
   project_model.cpp
   project_model_sites.cpp
+  database_export.cpp
   gp_map_store.cpp
   core_text.cpp
   floor_plan_model.cpp

@@ -230,6 +230,42 @@ bool PlanEditor::setGrid(double cellMetres, const QPointF& originMetres, QString
   return pushSite(std::move(after), tr("Set grid to %1 m").arg(cellMetres), error);
 }
 
+bool PlanEditor::setGeoReference(const std::optional<lodestone::GeoReference>& geo, QString* error) {
+  const lodestone::SiteData* sd = project_->currentSite();
+  if (!sd) {
+    setError(error, tr("No site is open."));
+    return false;
+  }
+  lodestone::Site after = sd->site;
+  if (geo) {
+    // The local projection of the exports divides by cos(latitude): no poles.
+    if (!std::isfinite(geo->origin_lat_deg) || std::abs(geo->origin_lat_deg) > 89.0) {
+      setError(error, tr("The latitude must be between -89\u00b0 and 89\u00b0."));
+      return false;
+    }
+    if (!std::isfinite(geo->origin_lon_deg) || std::abs(geo->origin_lon_deg) > 180.0) {
+      setError(error, tr("The longitude must be between -180\u00b0 and 180\u00b0."));
+      return false;
+    }
+    if (!std::isfinite(geo->rotation_deg)) {
+      setError(error, tr("The bearing must be a number of degrees."));
+      return false;
+    }
+    lodestone::GeoReference g = *geo;
+    g.rotation_deg = std::fmod(std::fmod(g.rotation_deg, 360.0) + 360.0, 360.0);
+    after.geo = g;
+  } else {
+    after.geo.reset();
+  }
+  const auto same = [](const std::optional<lodestone::GeoReference>& a, const std::optional<lodestone::GeoReference>& b) {
+    if (!a || !b) return !a && !b;
+    return a->origin_lat_deg == b->origin_lat_deg && a->origin_lon_deg == b->origin_lon_deg &&
+           a->rotation_deg == b->rotation_deg;
+  };
+  if (same(after.geo, sd->site.geo)) return true;
+  return pushSite(std::move(after), after.geo ? tr("Set geo-reference") : tr("Remove geo-reference"), error);
+}
+
 QString PlanEditor::nextRoomName() const {
   const lodestone::SiteData* sd = project_->currentSite();
   const int n = sd ? static_cast<int>(sd->site.rooms.size()) : 0;

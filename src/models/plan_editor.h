@@ -2,7 +2,7 @@
 // pushed as an undoable command (models/plan_commands.h) onto ProjectModel::undoStack(): import a
 // plan image (PNG, JPEG, or a PDF page when Qt PDF is built in), set the scale from two plan pixels
 // and a typed distance, move the origin, turn the axes, set the grid, add and remove rooms and
-// obstacles.
+// obstacles, geo-reference the site.
 // Positions are site metres except the plan-pixel arguments, which are full-resolution image pixels.
 #pragma once
 
@@ -11,7 +11,10 @@
 #include <QPolygonF>
 #include <QString>
 
+#include <optional>
+
 #include "survey/plan_scale.h"
+#include "survey/site.h"
 
 namespace lodestone::models {
 
@@ -39,6 +42,10 @@ class PlanEditor : public QObject {
   // axis_rotation_from); everything keeps its plan pixel. Refused on the origin itself.
   bool setAxis(const QPointF& alongXPx, QString* error = nullptr);
   bool setGrid(double cellMetres, const QPointF& originMetres, QString* error = nullptr);
+  // Places the site on the globe (GeoJSON and GeoPackage exports in WGS 84): the site origin at
+  // (latitude, longitude) and the bearing of its +y axis clockwise from north; nullopt removes it.
+  // Refused outside -89..89 / -180..180 degrees. One undo step; nothing on the plan moves.
+  bool setGeoReference(const std::optional<lodestone::GeoReference>& geo, QString* error = nullptr);
   bool addRoom(const QString& name, const QPolygonF& outline, QString* error = nullptr);
   bool addObstacle(const QPolygonF& outline, QString* error = nullptr);
   bool removeRoom(int index);

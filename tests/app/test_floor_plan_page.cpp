@@ -32,6 +32,7 @@
 #include "floor_plan_page.h"
 #include "floor_plan_tools.h"
 #include "floor_plan_view.h"
+#include "geo_reference_dialog.h"
 #include "heatmap_model.h"
 #include "io/project_file.h"
 #include "project_model.h"
@@ -271,6 +272,38 @@ class TestFloorPlanPage : public QObject {
     QCOMPARE(project_.currentSiteName(), QStringLiteral("House"));
     QCOMPARE(ProjectFile::open(project_.filePath().toStdString()).load().sites.size(), size_t(sites0));
     page_->view()->fitSite();
+  }
+
+  void geoReferenceDialogSetsTheSiteOnTheGlobeAsOneUndoStep() {
+    const int street = project_.siteNames().indexOf(QStringLiteral("Street"));
+    QVERIFY(street >= 0);
+    project_.setCurrentSiteIndex(street);
+    QVERIFY(!project_.currentSite()->site.geo);
+    QString title;
+    QTimer poll;  // the dialog is modal: fill it in and press OK once it is up
+    poll.setInterval(20);
+    connect(&poll, &QTimer::timeout, this, [&title] {
+      auto* dialog = qobject_cast<app::GeoReferenceDialog*>(QApplication::activeModalWidget());
+      if (!dialog || !dialog->isVisible()) return;
+      title = dialog->windowTitle();
+      dialog->findChild<QDoubleSpinBox*>(QStringLiteral("geoLatitude"))->setValue(51.2194);
+      dialog->findChild<QDoubleSpinBox*>(QStringLiteral("geoLongitude"))->setValue(4.4025);
+      dialog->findChild<QDoubleSpinBox*>(QStringLiteral("geoBearing"))->setValue(30.0);
+      dialog->accept();
+    });
+    poll.start();
+    auto* button = page_->findChild<QPushButton*>(QStringLiteral("geoReferenceButton"));
+    QVERIFY(button);
+    QTest::mouseClick(button, Qt::LeftButton);  // returns when the dialog is closed
+    poll.stop();
+    QVERIFY2(title.contains(QStringLiteral("Street")), qPrintable(title));
+    QVERIFY(project_.currentSite()->site.geo.has_value());
+    QCOMPARE(project_.currentSite()->site.geo->origin_lat_deg, 51.2194);
+    QCOMPARE(project_.currentSite()->site.geo->rotation_deg, 30.0);
+    QVERIFY(ProjectFile::open(project_.filePath().toStdString()).load().find_site("Street")->site.geo.has_value());
+    QTest::mouseClick(page_->findChild<QToolButton*>(QStringLiteral("undoButton")), Qt::LeftButton);
+    QVERIFY(!project_.currentSite()->site.geo);
+    project_.setCurrentSiteIndex(project_.siteNames().indexOf(QStringLiteral("House")));
   }
 
   void drawARoomMarkAnObstacleAndUndo() {

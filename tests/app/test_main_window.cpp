@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include <QApplication>
+#include <QStatusBar>
+#include <QAction>
 #include <QDir>
 #include <QFile>
 #include <QMessageBox>
@@ -147,6 +149,22 @@ class TestMainWindow : public QObject {
     QVERIFY2(!shown.isEmpty(), "the user must be told why the file did not open");
     QCOMPARE(project_.fingerprintCount(), before);
     QCOMPARE(project_.currentSiteName(), QStringLiteral("House"));
+  }
+
+  void fileMenuExportsTheDatabaseAndNamesTheFile() {
+    if (!models::ProjectModel::canReadWriteFiles()) QSKIP("this build has no project-file support (core/io)");
+    auto* action = window_->findChild<QAction*>(QStringLiteral("exportDatabaseAction"));
+    QVERIFY(action);
+    QVERIFY(action->isEnabled());
+    QTemporaryDir dir;
+    QString message, error;
+    const QString path = dir.filePath(QStringLiteral("house.gpkg"));
+    QVERIFY2(window_->exportDatabaseTo(path, QString(), &message, &error), qPrintable(error));
+    QVERIFY(QFile::exists(path));
+    QVERIFY2(message.contains(QStringLiteral("house.gpkg")), qPrintable(message));
+    QCOMPARE(window_->statusBar()->currentMessage(), message);
+    QVERIFY(!window_->exportDatabaseTo(dir.filePath(QStringLiteral("house.txt")), QString(), &message, &error));
+    QVERIFY(!error.isEmpty());
   }
 
   void wholeWindow() {

@@ -24,6 +24,7 @@ lodestone_model_test(test_live_localization_behaviour test_live_localization_beh
 lodestone_model_test(test_source_manager test_source_manager.cpp)
 lodestone_model_test(test_plan_editor test_plan_editor.cpp)
 lodestone_model_test(test_plan_frame test_plan_frame.cpp)  # axis, re-frame of walks in one transaction, Add floor
+lodestone_model_test(test_database_export test_database_export.cpp)  # File > Export database..., the geo-reference
 lodestone_model_test(test_calibration_wizard test_calibration_wizard.cpp)
 lodestone_model_test(test_calibration_storage test_calibration_storage.cpp)
 lodestone_model_test(test_calibration_uploader test_calibration_uploader.cpp)
