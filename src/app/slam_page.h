@@ -8,7 +8,7 @@
 
 #include <QWidget>
 
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 
 class QComboBox;
 class QLabel;

@@ -28,6 +28,7 @@ add_library(lodestone_core STATIC
   survey/site_summary.cpp
   sim/demo_site.cpp
   sim/robot_run.cpp
+  motion/odometry.cpp
   text/message.cpp
 )
 # core/io, core/ratslam and core/calibration list their sources in their own files.

@@ -8,7 +8,7 @@
 
 #include <QString>
 
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 #include "ratslam/ratslam_export.h"
 #include "sim/robot_run.h"
 #include "survey/walk.h"

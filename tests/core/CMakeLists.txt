@@ -9,6 +9,7 @@ lodestone_gtest(test_core_plan test_plan_scale.cpp)
 lodestone_gtest(test_core_text test_message.cpp)  # keyed messages the GUI translates
 add_subdirectory(io)
 add_subdirectory(ratslam)
+add_subdirectory(motion)
 add_subdirectory(calibration)
 add_subdirectory(protocols)
 add_subdirectory(survey)

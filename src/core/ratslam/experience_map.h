@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 #include "ratslam/pose_cell_network.h"
 #include "ratslam/ratslam_params.h"
 

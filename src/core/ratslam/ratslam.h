@@ -10,7 +10,7 @@
 
 #include "ratslam/experience_map.h"
 #include "ratslam/local_view.h"
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 #include "ratslam/pose_cell_network.h"
 #include "ratslam/ratslam_params.h"
 

@@ -1,11 +1,13 @@
 // Every constant of geomagnetic RatSLAM as a named parameter: the paper's Table XII on top of the
-// OpenRatSLAM code defaults (notes/ratslam-reference.md section 5), saved as JSON with every run.
+// OpenRatSLAM code defaults (OpenRatSLAM's config defaults), saved as JSON with every run.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include "motion/odometry_params.h"
 
 namespace lodestone {
 
@@ -75,21 +77,6 @@ struct ExperienceMapParams {
   double correction = 0.5;       // OpenRatSLAM exp_correction
   int loops = 10;                // OpenRatSLAM exp_loops: relaxation passes after every change
   double initial_heading_deg = 90.0;  // OpenRatSLAM exp_initial_em_deg
-};
-
-// Odometry models for recordings that have no odometry of their own.
-struct OdometryParams {
-  // "truth-noise": odometry simulated from ground truth as in Kok & Solin (MFI 2024, runSLAM.m /
-  // prepareData.m): body-frame position increments plus white noise, heading increments plus a
-  // bias and white noise, per sample.
-  double pos_noise_var_m2 = 1e-4;      // Kok & Solin driftNoiseParams.sp2
-  double heading_noise_var_rad2 = 1e-4;  // Kok & Solin driftNoiseParams.sh2
-  double heading_bias_rad_s = 0.005;   // Kok & Solin driftNoiseParams.bias
-  std::uint64_t seed = 1;              // fixed, so every run of the same input is identical
-  // "pdr": step detection on the accelerometer magnitude, a fixed step length.
-  double step_length_m = 0.7;          // a typical adult stride at walking pace
-  double step_accel_threshold = 1.2;   // m/s^2 above the running mean of |a| that counts as a step peak
-  double step_min_interval_s = 0.3;    // faster than ~3.3 steps/s is not walking
 };
 
 struct RatSlamParams {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "ratslam/local_view.h"
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 
 namespace lodestone {
 

@@ -4,7 +4,6 @@ target_sources(lodestone_core PRIVATE
   ratslam/pose_cell_network.cpp
   ratslam/local_view.cpp
   ratslam/magnetic_local_view.cpp
-  ratslam/odometry.cpp
   ratslam/experience_map.cpp
   ratslam/trajectory_metrics.cpp
   ratslam/ratslam.cpp

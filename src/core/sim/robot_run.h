@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 #include "sim/demo_site.h"
 #include "survey/walk.h"
 

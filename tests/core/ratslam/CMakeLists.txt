@@ -3,7 +3,6 @@ lodestone_gtest(test_core_ratslam
   test_pose_cell_network.cpp
   test_local_view.cpp
   test_experience_map.cpp
-  test_odometry.cpp
   test_ratslam.cpp
   test_robot_run.cpp
 )

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "io/io_error.h"
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 #include "ratslam/trajectory_metrics.h"
 
 using namespace lodestone;

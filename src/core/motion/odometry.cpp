@@ -1,6 +1,6 @@
 // Odometry sources: device heading from orientation, gyro or travel direction; the Kok-Solin
 // truth-noise model; wheel columns; step-and-heading PDR; and dead reckoning.
-#include "ratslam/odometry.h"
+#include "motion/odometry.h"
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-// Odometry for RatSLAM: per-step body-frame motion from wheel columns (v, w), pedestrian dead
+// Odometry shared by RatSLAM and the tracker: per-step body-frame motion from wheel columns (v, w), pedestrian dead
 // reckoning on the IMU, or ground truth with the Kok-Solin noise and bias model ("truth-noise").
 #pragma once
 
@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ratslam/ratslam_params.h"
+#include "motion/odometry_params.h"
 #include "survey/walk.h"
 
 namespace lodestone {
