@@ -20,3 +20,6 @@ endif()
 # GP field maps: fit and predict 10^4 / 10^5 readings, a 200 x 200 raster, against a dense exact GP.
 add_executable(bench_gpmap bench_gpmap.cpp)
 target_link_libraries(bench_gpmap PRIVATE lodestone_core lodestone_flags benchmark::benchmark)
+# The tracker's particle-filter step (2,000 and 20,000 particles) against a straightforward one.
+add_executable(bench_tracking bench_tracking.cpp)
+target_link_libraries(bench_tracking PRIVATE lodestone_core lodestone_flags benchmark::benchmark)

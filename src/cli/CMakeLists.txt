@@ -3,6 +3,7 @@ add_executable(lodestone-cli
   main.cpp
   cli_args.cpp
   cli_inputs.cpp
+  cli_odometry.cpp
   cli_map_inputs.cpp
   cli_tables.cpp
   heatmap_png.cpp

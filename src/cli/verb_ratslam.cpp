@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "cli_inputs.h"
-#include "io/csv_reader.h"
+#include "cli_odometry.h"
 #include "io/file_access.h"
 #include "io/json_writer.h"
 #include "ratslam/magnetic_local_view.h"
@@ -44,35 +44,6 @@ RatSlamParams ratslam_params(const Args& args) {
   return p;
 }
 
-// Truth-noise odometry needs ground truth at every step: keep the samples inside the span that has
-// it (a competition walk records before its first and after its last waypoint). Returns the number
-// dropped; a gap inside the span is an error.
-std::size_t trim_to_truth(Walk& w) {
-  std::size_t first = 0, last = w.samples.size();
-  while (first < w.samples.size() && !w.position_of_sample(first)) ++first;
-  while (last > first && !w.position_of_sample(last - 1)) --last;
-  if (first == last) throw std::invalid_argument("truth-noise odometry: '" + w.name + "' has no ground truth");
-  for (std::size_t i = first; i < last; ++i)
-    if (!w.position_of_sample(i)) throw std::invalid_argument("truth-noise odometry: '" + w.name + "' has a gap in its ground truth");
-  const std::size_t dropped = w.samples.size() - (last - first);
-  if (dropped == 0) return 0;
-  std::vector<RawSample> kept(w.samples.begin() + static_cast<std::ptrdiff_t>(first),
-                              w.samples.begin() + static_cast<std::ptrdiff_t>(last));
-  if (w.poses.size() == w.samples.size())
-    w.poses = std::vector<Point2>(w.poses.begin() + static_cast<std::ptrdiff_t>(first),
-                                  w.poses.begin() + static_cast<std::ptrdiff_t>(last));
-  if (w.rooms.size() == w.samples.size())
-    w.rooms = std::vector<std::string>(w.rooms.begin() + static_cast<std::ptrdiff_t>(first),
-                                       w.rooms.begin() + static_cast<std::ptrdiff_t>(last));
-  w.samples = std::move(kept);
-  return dropped;
-}
-
-bool has_velocity_columns(const std::string& csv) {
-  const CsvTable t = read_csv(csv);
-  return t.has_column("v") && t.has_column("w");
-}
-
 struct Prepared {
   std::vector<double> t;
   Odometry odometry;
@@ -108,25 +79,13 @@ int run(const Args& args) {
     }
     walk = std::move(walks.front());
     // Default: measured odometry when the walk CSV has v, w columns, else simulated (and labelled).
-    const bool is_csv = path.size() >= 4 && path.substr(path.size() - 4) == ".csv";
-    const std::string fallback = is_csv && has_velocity_columns(path) ? "columns" : "truth-noise";
+    const std::string fallback(odometry_source_key(default_odometry_source(path, OdometrySource::TruthNoise)));
     const std::string source_key = args.get_or("odometry", fallback);
     const auto source = odometry_source_from_key(source_key);
     if (!source) throw UsageError("--odometry must be columns, pdr or truth-noise");
-    std::size_t dropped = 0;
-    switch (*source) {
-      case OdometrySource::TruthNoise:
-        dropped = trim_to_truth(walk);
-        in.odometry = truth_noise_odometry(walk, params.odometry);
-        if (dropped) in.odometry.note += "; " + std::to_string(dropped) + " samples outside the ground-truth span dropped";
-        break;
-      case OdometrySource::Pdr: in.odometry = pdr_odometry(walk, params.odometry); break;
-      case OdometrySource::Columns:
-        if (path.size() < 4 || path.substr(path.size() - 4) != ".csv")
-          throw UsageError("--odometry columns reads v, w from a walk CSV");
-        in.odometry = column_odometry(path, walk);
-        break;
-    }
+    if (*source == OdometrySource::Columns && !(path.size() >= 4 && path.substr(path.size() - 4) == ".csv"))
+      throw UsageError("--odometry columns reads v, w from a walk CSV");
+    in.odometry = walk_odometry(path, walk, *source, params.odometry);
     for (const auto& s : walk.samples) in.t.push_back(s.t);
     in.samples = &walk.samples;
     for (size_t i = 0; i < walk.samples.size(); ++i) in.truth.push_back(walk.position_of_sample(i));

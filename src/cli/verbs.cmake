@@ -14,6 +14,7 @@ target_sources(lodestone-cli PRIVATE
 target_sources(lodestone-cli PRIVATE verb_calibrate.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam.cpp)
 target_sources(lodestone-cli PRIVATE verb_ratslam_tune.cpp)
+target_sources(lodestone-cli PRIVATE verb_track.cpp)
 target_sources(lodestone-cli PRIVATE verb_report.cpp)
 # The live-source verbs need the sensors library (built with LODESTONE_BUILD_APP).
 if(TARGET lodestone_sensors)

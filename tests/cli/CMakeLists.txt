@@ -56,3 +56,12 @@ set_target_properties(test_cli_gis PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OF
 add_dependencies(test_cli_gis lodestone-cli)
 gtest_discover_tests(test_cli_gis DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 300
                      ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+
+# `track`: the particle filter on the real Kok-Solin walks, the JSON contract and the failures.
+add_executable(test_cli_track test_cli_track.cpp)
+target_link_libraries(test_cli_track PRIVATE lodestone_core lodestone_flags GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_cli_track PRIVATE LODESTONE_CLI="$<TARGET_FILE:lodestone-cli>"
+                           LODESTONE_DATASETS="${LODESTONE_DATASETS}")
+set_target_properties(test_cli_track PROPERTIES AUTOMOC OFF AUTOUIC OFF AUTORCC OFF)
+add_dependencies(test_cli_track lodestone-cli)
+gtest_discover_tests(test_cli_track DISCOVERY_TIMEOUT 60 PROPERTIES LABELS Cli TIMEOUT 600)

@@ -10,6 +10,7 @@ lodestone_gtest(test_core_text test_message.cpp)  # keyed messages the GUI trans
 add_subdirectory(io)
 add_subdirectory(ratslam)
 add_subdirectory(motion)
+add_subdirectory(tracking)
 add_subdirectory(calibration)
 add_subdirectory(protocols)
 add_subdirectory(survey)
