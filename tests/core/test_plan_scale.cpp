@@ -104,6 +104,24 @@ TEST(PlanScale, RescaleKeepsPointsOnTheirPlanPixels) {
   EXPECT_NEAR(sd.site.grid_cell_m, 1.0, 1e-12);  // a metric size: not scaled with the plan
 }
 
+TEST(PlanScale, AFarOriginKeepsTheGridOffsetWithinOneCell) {
+  // Moving the origin to a far corner shifts everything by tens of metres; the grid's lines stay on
+  // their pixels, but its offset is the equivalent one in [0, cell), not -57.3 m.
+  SiteData sd = site_with_every_kind_of_point();
+  sd.site.grid_cell_m = 0.5;
+  sd.site.grid_origin = {0.25, 0.1};
+  const FloorPlan before = sd.site.plan;
+  reframe_site(sd, with_origin(sd.site.plan, PlanPixel{before.origin_u_px + 2865.0, before.origin_v_px - 1000.0}));
+  const Point2 kept = reframe_point(before, sd.site.plan, {0.25, 0.1});
+  EXPECT_LT(kept.x, -50.0);  // the old offset moved by the new origin
+  for (double c : {sd.site.grid_origin.x, sd.site.grid_origin.y}) {
+    EXPECT_GE(c, 0.0);
+    EXPECT_LT(c, 0.5);
+  }
+  EXPECT_NEAR(std::remainder(kept.x - sd.site.grid_origin.x, 0.5), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(kept.y - sd.site.grid_origin.y, 0.5), 0.0, 1e-9);
+}
+
 TEST(PlanScale, MovingTheOriginShiftsEveryPoint) {
   SiteData sd;
   sd.site.plan = plan_0_02();
@@ -206,7 +224,11 @@ TEST(PlanAxis, RotatingKeepsEveryPointOnItsPlanPixel) {
   same_pixel(before.site.obstacles[0][2], sd.site.obstacles[0][2]);
   same_pixel(before.walks[0].waypoints[1].position, sd.walks[0].waypoints[1].position);
   same_pixel(before.walks[0].poses[0], sd.walks[0].poses[0]);
-  same_pixel(before.site.grid_origin, sd.site.grid_origin);
+  // The grid keeps its lines: the origin that kept its pixel is a whole number of cells away.
+  const Point2 kept = reframe_point(before.site.plan, sd.site.plan, before.site.grid_origin);
+  const double cell = sd.site.grid_cell_m;
+  EXPECT_NEAR(std::remainder(kept.x - sd.site.grid_origin.x, cell), 0.0, 1e-9);
+  EXPECT_NEAR(std::remainder(kept.y - sd.site.grid_origin.y, cell), 0.0, 1e-9);
   // And back: everything where it was.
   reframe_site(sd, with_rotation(sd.site.plan, 0));
   EXPECT_NEAR(sd.fingerprints[0].position.x, 2.0, 1e-12);

@@ -52,6 +52,16 @@ void reframe_site(SiteData& sd, const FloorPlan& new_frame) {
     for (auto& p : walk.poses) move(p);
   }
   move(sd.site.grid_origin);
+  // The grid is periodic: any of its lines can be the origin. Moving the site origin far (a corner
+  // of a large plan) would otherwise leave an offset of -100 m for what is a 0.3 m shift of the
+  // lines; keep the equivalent offset in [0, cell) along each axis.
+  if (const double cell = sd.site.grid_cell_m; std::isfinite(cell) && cell > 0.0) {
+    for (double* c : {&sd.site.grid_origin.x, &sd.site.grid_origin.y}) {
+      *c = std::fmod(*c, cell);
+      if (*c < 0.0) *c += cell;
+      if (*c >= cell) *c = 0.0;  // -1e-17 + cell rounds to cell
+    }
+  }
   plan.metres_per_pixel = new_frame.metres_per_pixel;
   plan.origin_u_px = new_frame.origin_u_px;
   plan.origin_v_px = new_frame.origin_v_px;

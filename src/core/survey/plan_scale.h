@@ -43,7 +43,8 @@ ScaleCheck check_scale_reference(const ScaleReference& ref, int plan_width_px);
 Point2 reframe_point(const FloorPlan& from, const FloorPlan& to, const Point2& p);
 
 // Moves the site to a new plan frame (scale, origin and/or axis rotation): fingerprints, rooms, obstacles, walk
-// waypoints and poses and the grid origin keep their plan pixels; the grid cell size (metres) is
+// waypoints and poses keep their plan pixels; so do the grid's lines, with the grid origin the
+// equivalent offset in [0, cell) of the one that kept its pixel; the grid cell size (metres) is
 // kept. The plan image itself is untouched except for the frame fields.
 void reframe_site(SiteData& sd, const FloorPlan& new_frame);
 
