@@ -1057,6 +1057,10 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
         <source>Room:</source>
         <translation>Raum:</translation>
     </message>
+    <message>
+        <source>Each reading is located on its own (the paper&apos;s Algorithm 1). Many places share the same field, so on a moving device the estimate can sit between them; the ellipse shows how unsure it is. To follow a walk, use tracking (lodestone-cli track: a particle filter with the device&apos;s motion).</source>
+        <translation>Jede Messung wird einzeln lokalisiert (Algorithmus 1 des Artikels). Viele Orte haben dasselbe Feld, daher kann die Schätzung bei einem bewegten Gerät zwischen ihnen liegen; die Ellipse zeigt, wie unsicher sie ist. Um einem Weg zu folgen, verwenden Sie das Tracking (lodestone-cli track: ein Partikelfilter mit der Bewegung des Geräts).</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::LocalizeReadout</name>

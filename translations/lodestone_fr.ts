@@ -1057,6 +1057,10 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
         <source>Room:</source>
         <translation>Pièce&#xa0;:</translation>
     </message>
+    <message>
+        <source>Each reading is located on its own (the paper&apos;s Algorithm 1). Many places share the same field, so on a moving device the estimate can sit between them; the ellipse shows how unsure it is. To follow a walk, use tracking (lodestone-cli track: a particle filter with the device&apos;s motion).</source>
+        <translation>Chaque mesure est localisée seule (l&apos;algorithme 1 de l&apos;article). Beaucoup d&apos;endroits partagent le même champ : sur un appareil en mouvement, l&apos;estimation peut se trouver entre eux ; l&apos;ellipse montre son incertitude. Pour suivre un parcours, utilisez le suivi (lodestone-cli track : un filtre particulaire avec le mouvement de l&apos;appareil).</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::LocalizeReadout</name>

@@ -1057,6 +1057,10 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
         <source>Room:</source>
         <translation>Ruimte:</translation>
     </message>
+    <message>
+        <source>Each reading is located on its own (the paper&apos;s Algorithm 1). Many places share the same field, so on a moving device the estimate can sit between them; the ellipse shows how unsure it is. To follow a walk, use tracking (lodestone-cli track: a particle filter with the device&apos;s motion).</source>
+        <translation>Elke meting wordt afzonderlijk gelokaliseerd (algoritme 1 van het artikel). Veel plaatsen hebben hetzelfde veld, dus op een bewegend apparaat kan de schatting tussen die plaatsen in liggen; de ellips toont hoe onzeker ze is. Gebruik tracking om een meetloop te volgen (lodestone-cli track: een deeltjesfilter met de beweging van het apparaat).</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::LocalizeReadout</name>

@@ -82,6 +82,14 @@ LocalizePage::LocalizePage(models::ProjectModel* project, models::SourceManager*
   reason_ = new QLabel(this);
   reason_->setObjectName(QStringLiteral("componentReason"));
   reason_->setWordWrap(true);
+  // Said plainly because the page looks confident: one reading matches every place with that field.
+  auto* ambiguity = new QLabel(tr("Each reading is located on its own (the paper's Algorithm 1). Many places share "
+                                  "the same field, so on a moving device the estimate can sit between them; the "
+                                  "ellipse shows how unsure it is. To follow a walk, use tracking "
+                                  "(lodestone-cli track: a particle filter with the device's motion)."),
+                               this);
+  ambiguity->setObjectName(QStringLiteral("singleReadingNote"));
+  ambiguity->setWordWrap(true);
   hint_ = new QLabel(this);
   auto* bottom = new QHBoxLayout;
   bottom->addWidget(LocalizeReadout::symbolLegend(this), 1);
@@ -90,6 +98,7 @@ LocalizePage::LocalizePage(models::ProjectModel* project, models::SourceManager*
   layout->addWidget(buildSourceBar());
   layout->addWidget(buildSettingsBar());
   layout->addWidget(reason_);
+  layout->addWidget(ambiguity);
   layout->addWidget(split, 1);
   layout->addLayout(bottom);
 

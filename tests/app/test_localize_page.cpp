@@ -8,6 +8,7 @@
 #include <QGraphicsPathItem>
 #include <QGraphicsPixmapItem>
 #include <QSignalSpy>
+#include <QLabel>
 #include <QtTest>
 
 #include "field/colormap.h"
@@ -53,6 +54,14 @@ class TestLocalizePage : public QObject {
     QVERIFY(page_->simulator()->walking());
     page_->stop();
     QVERIFY(!page_->running());
+  }
+
+  void saysPlainlyThatSingleReadingsAreAmbiguous() {
+    auto* note = page_->findChild<QLabel*>(QStringLiteral("singleReadingNote"));
+    QVERIFY(note);
+    QVERIFY(note->isVisible());
+    QVERIFY2(note->text().contains(QStringLiteral("Many places share the same field")), qPrintable(note->text()));
+    QVERIFY(note->text().contains(QStringLiteral("track")));
   }
 
   void simulatorDrivesTheDrawing() {
