@@ -4268,6 +4268,14 @@ beste zuerst nummeriert und mindestens 1 m voneinander entfernt; ihnen folgen od
         <source>writing %1 failed</source>
         <translation>Schreiben von %1 fehlgeschlagen</translation>
     </message>
+    <message>
+        <source>%1 fingerprints in 1 room; H and Z are %2.</source>
+        <translation>%1 Fingerabdrücke in 1 Raum; H und Z sind %2.</translation>
+    </message>
+    <message>
+        <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
+        <translation>%1 Fingerabdrücke, keine Räume markiert; H und Z sind %2.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::sensors</name>

@@ -17,7 +17,7 @@
     </message>
     <message>
         <source>%1: choose a file ending in .csv, .json, .geojson or .gpkg.</source>
-        <translation>%1 : choisissez un fichier se terminant par .csv, .json, .geojson ou .gpkg.</translation>
+        <translation>%1&#xa0;: choisissez un fichier se terminant par .csv, .json, .geojson ou .gpkg.</translation>
     </message>
     <message>
         <source>%1 has no geo-reference, and GeoJSON coordinates are longitude and latitude. Set one on the Floor plan page (Geo-reference…), or export as GeoPackage, which keeps the site&apos;s metres.</source>
@@ -512,23 +512,23 @@ Inclure le point testé&#xa0;: elle y reste, comme dans les tests de faisabilit�
     </message>
     <message>
         <source>Gaussian process: uncertainty (sd)</source>
-        <translation>Processus gaussien : incertitude (écart-type)</translation>
+        <translation>Processus gaussien&#xa0;: incertitude (écart-type)</translation>
     </message>
     <message>
         <source>Cells: each fingerprint fills its grid cell (paper, Figure 7).
 Interpolated: inverse-distance weighting, never extrapolated past 2 m.
 Gaussian process: the field predicted between the fingerprints, with its
 uncertainty: the sd view shows where the map is weak and needs more cells.</source>
-        <translation>Cellules : chaque empreinte remplit sa cellule de grille (article, figure 7).
-Interpolée : pondération par l&apos;inverse de la distance, jamais extrapolée au-delà de 2 m.
-Processus gaussien : le champ prédit entre les empreintes, avec son
-incertitude : la vue écart-type montre où la carte est faible et demande plus de cellules.</translation>
+        <translation>Cellules&#xa0;: chaque empreinte remplit sa cellule de grille (article, figure 7).
+Interpolée&#xa0;: pondération par l&apos;inverse de la distance, jamais extrapolée au-delà de 2 m.
+Processus gaussien&#xa0;: le champ prédit entre les empreintes, avec son
+incertitude&#xa0;: la vue écart-type montre où la carte est faible et demande plus de cellules.</translation>
     </message>
     <message numerus="yes">
         <source>%n changed region(s) circled: fingerprints the other survey&apos;s map does not explain (|z| &gt; %1)</source>
         <translation>
-            <numerusform>%n zone modifiée entourée : empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
-            <numerusform>%n zones modifiées entourées : empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
+            <numerusform>%n zone modifiée entourée&#xa0;: empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
+            <numerusform>%n zones modifiées entourées&#xa0;: empreintes que la carte de l&apos;autre relevé n&apos;explique pas (|z| &gt; %1)</numerusform>
         </translation>
     </message>
     <message>
@@ -837,15 +837,15 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
     </message>
     <message>
         <source>Origin latitude:</source>
-        <translation>Latitude de l&apos;origine :</translation>
+        <translation>Latitude de l&apos;origine&#xa0;:</translation>
     </message>
     <message>
         <source>Origin longitude:</source>
-        <translation>Longitude de l&apos;origine :</translation>
+        <translation>Longitude de l&apos;origine&#xa0;:</translation>
     </message>
     <message>
         <source>Bearing of +y:</source>
-        <translation>Azimut de +y :</translation>
+        <translation>Azimut de +y&#xa0;:</translation>
     </message>
     <message>
         <source>Remove geo-reference</source>
@@ -1059,7 +1059,7 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
     </message>
     <message>
         <source>Each reading is located on its own (the paper&apos;s Algorithm 1). Many places share the same field, so on a moving device the estimate can sit between them; the ellipse shows how unsure it is. To follow a walk, use tracking (lodestone-cli track: a particle filter with the device&apos;s motion).</source>
-        <translation>Chaque mesure est localisée seule (l&apos;algorithme 1 de l&apos;article). Beaucoup d&apos;endroits partagent le même champ : sur un appareil en mouvement, l&apos;estimation peut se trouver entre eux ; l&apos;ellipse montre son incertitude. Pour suivre un parcours, utilisez le suivi (lodestone-cli track : un filtre particulaire avec le mouvement de l&apos;appareil).</translation>
+        <translation>Chaque mesure est localisée seule (l&apos;algorithme 1 de l&apos;article). Beaucoup d&apos;endroits partagent le même champ&#xa0;: sur un appareil en mouvement, l&apos;estimation peut se trouver entre eux&#xa0;; l&apos;ellipse montre son incertitude. Pour suivre un parcours, utilisez le suivi (lodestone-cli track&#xa0;: un filtre particulaire avec le mouvement de l&apos;appareil).</translation>
     </message>
 </context>
 <context>
@@ -1220,7 +1220,7 @@ incertitude : la vue écart-type montre où la carte est faible et demande plus 
     </message>
     <message>
         <source>⚠ Outside the map&apos;s band: F differs from the Gaussian-process map at the best match by %1 sd. Has the room changed since the survey, or does the sensor have an offset?</source>
-        <translation>⚠ Hors de la bande de la carte : F s&apos;écarte de la carte par processus gaussien de %1 écarts-types au meilleur appariement. La pièce a-t-elle changé depuis le relevé, ou le capteur a-t-il un décalage ?</translation>
+        <translation>⚠ Hors de la bande de la carte&#xa0;: F s&apos;écarte de la carte par processus gaussien de %1 écarts-types au meilleur appariement. La pièce a-t-elle changé depuis le relevé, ou le capteur a-t-il un décalage&#xa0;?</translation>
     </message>
 </context>
 <context>
@@ -2676,7 +2676,7 @@ Pas encore acquise.</translation>
     <message>
         <source>From the Gaussian-process map of F: the share of the walkable cells where the map&apos;s
 predicted sd is at or below the target, and the cells that would help it most.</source>
-        <translation>D&apos;après la carte de F par processus gaussien : la part des cellules accessibles où l&apos;écart-type
+        <translation>D&apos;après la carte de F par processus gaussien&#xa0;: la part des cellules accessibles où l&apos;écart-type
 prédit de la carte est au plus la cible, et les cellules qui l&apos;aideraient le plus.</translation>
     </message>
     <message>
@@ -2691,11 +2691,11 @@ prédit de la carte est au plus la cible, et les cellules qui l&apos;aideraient 
         <source>Ring the cells where a capture would reduce the map&apos;s uncertainty most,
 numbered best first and at least 1 m apart; follow them or not</source>
         <translation>Entourer les cellules où une mesure réduirait le plus l&apos;incertitude de la carte,
-numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m ; à suivre ou non</translation>
+numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m&#xa0;; à suivre ou non</translation>
     </message>
     <message>
         <source>Target sd:</source>
-        <translation>Écart-type cible :</translation>
+        <translation>Écart-type cible&#xa0;:</translation>
     </message>
     <message>
         <source>%1 (x %2, y %3 m)</source>
@@ -2716,7 +2716,7 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     <message>
         <source>Next cells to measure:
 %1</source>
-        <translation>Prochaines cellules à mesurer :
+        <translation>Prochaines cellules à mesurer&#xa0;:
 %1</translation>
     </message>
 </context>
@@ -3373,7 +3373,7 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     </message>
     <message>
         <source>No Gaussian-process map: %1</source>
-        <translation>Pas de carte par processus gaussien : %1</translation>
+        <translation>Pas de carte par processus gaussien&#xa0;: %1</translation>
     </message>
 </context>
 <context>
@@ -3423,7 +3423,7 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     </message>
     <message>
         <source>Outside the map&apos;s band: for %1 s or longer, the reading&apos;s F differs from the Gaussian-process map at the best match by more than %2 times the sd the map expects of a reading there. The map predicts a reading within 3 sd with probability 99.7 %; beyond it the field has changed since the survey (moved furniture, new steel) or the sensor has an offset.</source>
-        <translation>Hors de la bande de la carte : pendant %1 s ou plus, le F de la mesure s&apos;écarte de la carte par processus gaussien, au meilleur appariement, de plus de %2 fois l&apos;écart-type que la carte attend d&apos;une mesure à cet endroit. La carte prédit une mesure à moins de 3 écarts-types avec une probabilité de 99,7 % ; au-delà, le champ a changé depuis le relevé (meubles déplacés, nouvel acier) ou le capteur a un décalage.</translation>
+        <translation>Hors de la bande de la carte&#xa0;: pendant %1 s ou plus, le F de la mesure s&apos;écarte de la carte par processus gaussien, au meilleur appariement, de plus de %2 fois l&apos;écart-type que la carte attend d&apos;une mesure à cet endroit. La carte prédit une mesure à moins de 3 écarts-types avec une probabilité de 99,7 %&#xa0;; au-delà, le champ a changé depuis le relevé (meubles déplacés, nouvel acier) ou le capteur a un décalage.</translation>
     </message>
 </context>
 <context>
@@ -3885,7 +3885,7 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     <name>lodestone::models::SurveyGuidanceModel</name>
     <message>
         <source>No walkable cells: draw the rooms on the floor plan first.</source>
-        <translation>Aucune cellule accessible : dessinez d&apos;abord les pièces sur le plan d&apos;étage.</translation>
+        <translation>Aucune cellule accessible&#xa0;: dessinez d&apos;abord les pièces sur le plan d&apos;étage.</translation>
     </message>
     <message>
         <source>%1 % of the walkable area known to %2 %3</source>
@@ -4267,6 +4267,14 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m 
     <message>
         <source>writing %1 failed</source>
         <translation>échec de l&apos;écriture de %1</translation>
+    </message>
+    <message>
+        <source>%1 fingerprints in 1 room; H and Z are %2.</source>
+        <translation>%1 empreintes dans 1 pièce&#xa0;; H et Z sont %2.</translation>
+    </message>
+    <message>
+        <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
+        <translation>%1 empreintes, aucune pièce marquée&#xa0;; H et Z sont %2.</translation>
     </message>
 </context>
 <context>

@@ -4268,6 +4268,14 @@ genummerd van best naar minder goed en minstens 1 m uit elkaar; volg ze of niet<
         <source>writing %1 failed</source>
         <translation>schrijven van %1 mislukt</translation>
     </message>
+    <message>
+        <source>%1 fingerprints in 1 room; H and Z are %2.</source>
+        <translation>%1 vingerafdrukken in 1 ruimte; H en Z zijn %2.</translation>
+    </message>
+    <message>
+        <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
+        <translation>%1 vingerafdrukken, geen ruimten gemarkeerd; H en Z zijn %2.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::sensors</name>

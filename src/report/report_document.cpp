@@ -206,10 +206,14 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
     const SiteData& sd = project.sites.at(s.site_index);
     const QString settings = settings_label(rep, s);
     h += QStringLiteral("<h2>%1</h2>").arg(esc(tr("Site %1").arg(qs(s.name))));
-    h += QStringLiteral("<p>%1</p>").arg(esc(tr("%1 fingerprints in %2 rooms; H and Z are %3.")
-                                               .arg(s.fingerprints)
-                                               .arg(s.rooms)
-                                               .arg(s.tilt ? tr("tilt-compensated") : tr("in the sensor frame (H', Z')"))));
+    const QString hz = s.tilt ? tr("tilt-compensated") : tr("in the sensor frame (H', Z')");
+    const QString counts = s.rooms == 1 ? tr("%1 fingerprints in 1 room; H and Z are %2.").arg(s.fingerprints).arg(hz)
+                           : s.rooms == 0 ? tr("%1 fingerprints, no rooms marked; H and Z are %2.").arg(s.fingerprints).arg(hz)
+                                          : tr("%1 fingerprints in %2 rooms; H and Z are %3.")
+                                                .arg(s.fingerprints)
+                                                .arg(s.rooms)
+                                                .arg(hz);
+    h += QStringLiteral("<p>%1</p>").arg(esc(counts));
     try {
       SiteMapOptions mo;
       mo.title = tr("%1: F cell map").arg(qs(s.name));

@@ -171,6 +171,19 @@ TEST(CliReport, PdfHasTheNumbersOfEvaluateAndLocalize) {
   EXPECT_DOUBLE_EQ(std::stod(f[11]), num(j, "mean_m"));
 }
 
+TEST(CliReport, CountsAreInTheRightNumber) {
+  // The one-room street said "75 fingerprints in 1 rooms".
+  if (sh("command -v pdftotext").exit_code != 0) GTEST_SKIP() << "pdftotext (poppler-utils) is not installed";
+  const fs::path pdf = dir() / "street.pdf", txt = dir() / "street.txt";
+  const ProcessResult r = cli("report " + project() + " --site Street -o " + pdf.string() + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  ASSERT_EQ(sh("pdftotext " + pdf.string() + " " + txt.string()).exit_code, 0);
+  std::ifstream tin(txt);
+  const std::string text((std::istreambuf_iterator<char>(tin)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("ngerprints in 1 room;"), std::string::npos) << text.substr(0, 2000);  // "fi" may be a ligature
+  EXPECT_EQ(text.find("1 rooms"), std::string::npos);
+}
+
 TEST(CliReport, BadRequestsFailWithAMessage) {
   ProcessResult r = cli("report " + project());
   EXPECT_EQ(r.exit_code, 2) << r.out;
