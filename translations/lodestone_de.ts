@@ -813,6 +813,18 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
         <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
         <translation>Breiten- und Längengrad des Standortursprungs und die Richtung von +y, für GIS-Exporte</translation>
     </message>
+    <message>
+        <source>type it</source>
+        <translation>eingeben</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points first.</source>
+        <translation>Geben Sie zuerst die gemessene Entfernung zwischen den beiden Punkten ein.</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points.</source>
+        <translation>Geben Sie die gemessene Entfernung zwischen den beiden Punkten ein.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>

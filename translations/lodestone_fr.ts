@@ -813,6 +813,18 @@ incertitude&#xa0;: la vue écart-type montre où la carte est faible et demande 
         <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
         <translation>Latitude et longitude de l&apos;origine du site et azimut de +y, pour les exports SIG</translation>
     </message>
+    <message>
+        <source>type it</source>
+        <translation>à saisir</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points first.</source>
+        <translation>Saisissez d&apos;abord la distance mesurée entre les deux points.</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points.</source>
+        <translation>Saisissez la distance mesurée entre les deux points.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>

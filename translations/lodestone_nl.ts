@@ -813,6 +813,18 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
         <source>Latitude and longitude of the site origin and the bearing of +y, for GIS exports</source>
         <translation>Breedte- en lengtegraad van de oorsprong van de locatie en de richting van +y, voor GIS-exports</translation>
     </message>
+    <message>
+        <source>type it</source>
+        <translation>typ hem</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points first.</source>
+        <translation>Typ eerst de gemeten afstand tussen de twee punten.</translation>
+    </message>
+    <message>
+        <source>Type the measured distance between the two points.</source>
+        <translation>Typ de gemeten afstand tussen de twee punten.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanView</name>

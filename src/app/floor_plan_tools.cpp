@@ -193,9 +193,11 @@ QWidget* FloorPlanTools::buildContextRow() {
   auto* bar = new QWidget(this);
   auto* row = new QHBoxLayout(bar);
   row->setContentsMargins(0, 0, 0, 0);
+  // The tool's fields come first, so their place does not depend on the length of the instruction
+  // after them (a second scale click used to move Apply under the mouse).
   help_ = new QLabel(bar);
   help_->setObjectName(QStringLiteral("toolHelp"));
-  row->addWidget(help_);
+  help_->setWordWrap(true);
   context_ = new QStackedWidget(bar);
   context_->addWidget(new QWidget(context_));
 
@@ -205,9 +207,11 @@ QWidget* FloorPlanTools::buildContextRow() {
   srow->addWidget(new QLabel(tr("Distance:"), scale));
   distance_ = new QDoubleSpinBox(scale);
   distance_->setObjectName(QStringLiteral("scaleDistance"));
-  distance_->setRange(0.01, 10000.0);
+  // 0 is "not typed yet": Apply waits for the surveyor's measured distance, never a default.
+  distance_->setRange(0.0, 10000.0);
   distance_->setDecimals(2);
-  distance_->setValue(10.0);
+  distance_->setSpecialValueText(tr("type it"));
+  distance_->setValue(0.0);
   distance_->setSuffix(QStringLiteral(" m"));
   connect(distance_, &QDoubleSpinBox::valueChanged, this, &FloorPlanTools::updateScaleCheck);
   applyScale_ = new QPushButton(tr("Apply scale"), scale);
@@ -217,7 +221,7 @@ QWidget* FloorPlanTools::buildContextRow() {
   scaleCheck_->setObjectName(QStringLiteral("scaleCheck"));
   srow->addWidget(distance_);
   srow->addWidget(applyScale_);
-  srow->addWidget(scaleCheck_, 1);
+  srow->addWidget(scaleCheck_);
   context_->addWidget(scale);
 
   auto* room = new QWidget(context_);
@@ -236,9 +240,11 @@ QWidget* FloorPlanTools::buildContextRow() {
   rrow->addWidget(roomName_);
   rrow->addWidget(finish_);
   rrow->addWidget(cancel);
-  rrow->addStretch(1);
   context_->addWidget(room);
-  row->addWidget(context_, 1);
+  // As wide as its current page, so the instruction follows right after the fields.
+  context_->setSizePolicy(QSizePolicy::Maximum, QSizePolicy::Preferred);
+  row->addWidget(context_);
+  row->addWidget(help_, 1);
   scaleLabel_ = new QLabel(bar);
   scaleLabel_->setObjectName(QStringLiteral("scaleLabel"));
   row->addWidget(scaleLabel_);
@@ -253,6 +259,11 @@ void FloorPlanTools::setTool(Tool tool) {
   view_->setDragMode(tool == Tool::Pan ? QGraphicsView::ScrollHandDrag : QGraphicsView::NoDrag);
   view_->viewport()->setCursor(tool == Tool::Pan ? Qt::OpenHandCursor : Qt::CrossCursor);
   context_->setCurrentIndex(tool == Tool::Scale ? ScaleContext : tool == Tool::Room ? RoomContext : NoContext);
+  // Only the current page counts for the width, so the instruction follows right after its fields.
+  for (int i = 0; i < context_->count(); ++i)
+    context_->widget(i)->setSizePolicy(i == context_->currentIndex() ? QSizePolicy::Preferred : QSizePolicy::Ignored,
+                                       QSizePolicy::Preferred);
+  context_->updateGeometry();
   if (tool == Tool::Room) roomName_->setText(editor_->nextRoomName());
   help_->setStyleSheet(QString());
   help_->setText(instructions());
@@ -283,6 +294,7 @@ void FloorPlanTools::handleClick(const QPointF& site) {
     case Tool::Pan: return;
     case Tool::Scale:
       if (points_.size() >= 2) points_.clear();
+      if (points_.empty()) distance_->setValue(0.0);  // a new reference: its distance is typed anew
       points_ << site;
       break;
     case Tool::Origin: {
@@ -325,6 +337,10 @@ void FloorPlanTools::handleClick(const QPointF& site) {
 void FloorPlanTools::applyScale() {
   if (points_.size() != 2) {
     report(false, tr("Click the two ends of the reference first."));
+    return;
+  }
+  if (!(distance_->value() > 0.0)) {
+    report(false, tr("Type the measured distance between the two points first."));
     return;
   }
   QString error;
@@ -377,9 +393,14 @@ void FloorPlanTools::report(bool ok, const QString& error) {
 
 void FloorPlanTools::updateScaleCheck() {
   const bool ready = tool_ == Tool::Scale && points_.size() == 2;
-  applyScale_->setEnabled(ready);
+  applyScale_->setEnabled(ready && distance_->value() > 0.0);
   if (!ready) {
     scaleCheck_->setText(QString());
+    return;
+  }
+  if (!(distance_->value() > 0.0)) {
+    scaleCheck_->setStyleSheet(QString());
+    scaleCheck_->setText(tr("Type the measured distance between the two points."));
     return;
   }
   const QPointF a = plan_->siteToPixel(points_[0]), b = plan_->siteToPixel(points_[1]);

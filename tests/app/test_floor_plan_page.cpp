@@ -122,17 +122,22 @@ class TestFloorPlanPage : public QObject {
     // The house's south wall, 0..14 m, is actually 17.5 m long: the plan was drawn at 1:1.25.
     page_->tools()->setTool(Tool::Scale);
     const QPoint a = viewPoint({0.0, 0.0}), b = viewPoint({14.0, 0.0});
+    auto* apply = page_->findChild<QPushButton*>(QStringLiteral("applyScaleButton"));
     QTest::mouseClick(page_->view()->viewport(), Qt::LeftButton, {}, a);
     QCOMPARE(page_->tools()->pendingPoints(), 1);
+    const QPoint applyAt = apply->mapTo(page_.get(), QPoint(0, 0));
     QTest::mouseClick(page_->view()->viewport(), Qt::LeftButton, {}, b);
     QCOMPARE(page_->tools()->pendingPoints(), 2);
+    // The instruction changed length, but Apply stayed where it was, and waits for a distance.
+    QCOMPARE(apply->mapTo(page_.get(), QPoint(0, 0)), applyAt);
+    QVERIFY(!apply->isEnabled());
     auto* distance = page_->findChild<QDoubleSpinBox*>(QStringLiteral("scaleDistance"));
     QVERIFY(distance);
+    QCOMPARE(distance->value(), 0.0);
     distance->clear();
     QTest::keyClicks(distance, QStringLiteral("17.5"));
     QTest::keyClick(distance, Qt::Key_Enter);
     QCOMPARE(distance->value(), 17.5);
-    auto* apply = page_->findChild<QPushButton*>(QStringLiteral("applyScaleButton"));
     QVERIFY(apply->isEnabled());
     grab(page_.get(), "floor_plan_scale_tool.png");
     QTest::mouseClick(apply, Qt::LeftButton);
