@@ -264,6 +264,8 @@ void FloorPlanTools::setTool(Tool tool) {
     context_->widget(i)->setSizePolicy(i == context_->currentIndex() ? QSizePolicy::Preferred : QSizePolicy::Ignored,
                                        QSizePolicy::Preferred);
   context_->updateGeometry();
+  // Lay out now, not at the next event: the tool's buttons must have their size at once.
+  if (QLayout* l = context_->parentWidget()->layout()) l->activate();
   if (tool == Tool::Room) roomName_->setText(editor_->nextRoomName());
   help_->setStyleSheet(QString());
   help_->setText(instructions());
