@@ -547,6 +547,10 @@ Unsicherheit: die SD-Ansicht zeigt, wo die Karte schwach ist und mehr Zellen bra
         <source> — sd of %1 = %2 %3</source>
         <translation> — SD von %1 = %2 %3</translation>
     </message>
+    <message>
+        <source>No other site of this project surveys this floor (their rooms or surveyed cells overlap by less than half), so there is nothing to compare with.</source>
+        <translation>Kein anderer Standort dieses Projekts vermisst dieses Stockwerk (ihre Räume oder vermessenen Zellen überlappen zu weniger als der Hälfte), daher gibt es nichts zu vergleichen.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanTools</name>

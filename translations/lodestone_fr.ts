@@ -547,6 +547,10 @@ incertitude&#xa0;: la vue écart-type montre où la carte est faible et demande 
         <source> — sd of %1 = %2 %3</source>
         <translation> — écart-type de %1 = %2 %3</translation>
     </message>
+    <message>
+        <source>No other site of this project surveys this floor (their rooms or surveyed cells overlap by less than half), so there is nothing to compare with.</source>
+        <translation>Aucun autre site de ce projet ne relève cet étage (leurs pièces ou cellules relevées se recouvrent à moins de moitié)&#xa0;: il n&apos;y a rien à comparer.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanTools</name>

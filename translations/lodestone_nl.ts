@@ -547,6 +547,10 @@ onzekerheid: de sd-weergave toont waar de kaart zwak is en meer cellen nodig hee
         <source> — sd of %1 = %2 %3</source>
         <translation> — sd van %1 = %2 %3</translation>
     </message>
+    <message>
+        <source>No other site of this project surveys this floor (their rooms or surveyed cells overlap by less than half), so there is nothing to compare with.</source>
+        <translation>Geen andere locatie van dit project meet deze verdieping op (hun ruimten of opgemeten cellen overlappen voor minder dan de helft), dus er is niets om mee te vergelijken.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::app::FloorPlanTools</name>

@@ -311,8 +311,15 @@ void FloorPlanPage::updateCompareList() {
   compare_->clear();
   compare_->addItem(tr("\u2014 (field map)"), -1);
   const QStringList names = project_->siteNames();
-  for (int i = 0; i < names.size(); ++i)
-    if (i != project_->currentSiteIndex()) compare_->addItem(names[i], i);
+  const QList<int> same = heatmap_->comparableSites();
+  for (int i : same) compare_->addItem(names[i], i);
+  // Only re-surveys of this floor: another site's frame starting at the same (0, 0) would give a
+  // plausible-looking but meaningless difference map.
+  compare_->setEnabled(!same.isEmpty());
+  compare_->setToolTip(same.isEmpty() ? tr("No other site of this project surveys this floor (their rooms or "
+                                           "surveyed cells overlap by less than half), so there is nothing to compare with.")
+                                      : tr("Show this survey minus another survey of the same site, per grid cell "
+                                           "(paper, Figures 9–10)"));
   const int at = compare_->findData(heatmap_->compareSite());
   compare_->setCurrentIndex(at < 0 ? 0 : at);
   if (at < 0) heatmap_->setCompareSite(-1);

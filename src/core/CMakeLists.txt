@@ -26,6 +26,7 @@ add_library(lodestone_core STATIC
   survey/walk_recorder.cpp
   survey/plan_scale.cpp
   survey/site_summary.cpp
+  survey/site_overlap.cpp
   sim/demo_site.cpp
   sim/robot_run.cpp
   motion/odometry.cpp

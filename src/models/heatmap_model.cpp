@@ -9,6 +9,7 @@
 
 #include "component_names.h"
 #include "field/colormap.h"
+#include "survey/site_overlap.h"
 #include "field/difference_map.h"
 #include "gp_map_store.h"
 #include "gpmap/change_detection.h"
@@ -70,9 +71,22 @@ void HeatmapModel::setResolution(double metresPerPixel) {
 }
 
 void HeatmapModel::setCompareSite(int siteIndex) {
+  if (siteIndex >= 0 && !comparableSites().contains(siteIndex)) siteIndex = -1;
   if (siteIndex == compare_) return;
   compare_ = siteIndex;
   rebuild();
+}
+
+QList<int> HeatmapModel::comparableSites() const {
+  QList<int> out;
+  const lodestone::SiteData* here = project_->currentSite();
+  if (!here) return out;
+  const auto& sites = project_->project().sites;
+  for (std::size_t i = 0; i < sites.size(); ++i) {
+    if (static_cast<int>(i) == project_->currentSiteIndex()) continue;
+    if (lodestone::site_overlap(*here, sites[i]) >= lodestone::kSameFloorOverlap) out << static_cast<int>(i);
+  }
+  return out;
 }
 
 void HeatmapModel::setChangeThreshold(double ut) {

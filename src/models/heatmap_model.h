@@ -56,8 +56,11 @@ class HeatmapModel : public QObject {
   // -1 (or the current site itself) shows the field instead. In the Gaussian-process mode the
   // difference is of the two GP maps, and the change regions are this survey's fingerprints that
   // the other survey's map does not explain (|z| > kChangeZ, core gpmap/change_detection.h).
+  // Only a survey of the same floor (core survey/site_overlap.h: footprints overlapping by at
+  // least half) can be compared; another site is refused (the field map is shown).
   int compareSite() const { return compare_; }
   void setCompareSite(int siteIndex);
+  QList<int> comparableSites() const;  // the other sites of the project that survey this floor
   double changeThreshold() const { return threshold_; }  // uT
   void setChangeThreshold(double ut);                   // ignored unless >= 0
   bool isDifference() const { return isDifference_; }

@@ -372,7 +372,13 @@ class TestFloorPlanPage : public QObject {
     project_.setProject(p);
     project_.setCurrentSiteIndex(static_cast<int>(p.sites.size()) - 1);
     auto* compare = page_->findChild<QComboBox*>(QStringLiteral("compareSelector"));
-    QCOMPARE(compare->count(), static_cast<int>(p.sites.size()));  // none and the other sites (House, Street, ...)
+    // None and the other surveys of this floor: the house and its re-survey, not the street (whose
+    // frame also starts at (0, 0), so a difference map against it looked plausible).
+    QCOMPARE(compare->count(), 3);
+    QVERIFY(compare->findText(QStringLiteral("House (re-survey)")) > 0);
+    QCOMPARE(compare->findText(QStringLiteral("Street")), -1);
+    page_->heatmapModel()->setCompareSite(static_cast<int>(project_.siteNames().indexOf(QStringLiteral("Street"))));
+    QVERIFY(!page_->heatmapModel()->isDifference());  // refused by the model too
     compare->setCurrentIndex(compare->findText(QStringLiteral("House")));
     QVERIFY(page_->heatmapModel()->isDifference());
     QCOMPARE(page_->heatmapModel()->changedCells().size(), 4);

@@ -1,6 +1,6 @@
 # Tests of the survey core (grid, capture statistics, walk recording) and of the project file's
 # data safety during a survey, including a SIGKILLed recording process.
-lodestone_gtest(test_core_survey test_survey_capture.cpp)
+lodestone_gtest(test_core_survey test_survey_capture.cpp test_site_overlap.cpp)
 
 # A recording process for the crash test to kill: only a test helper, not a user feature.
 add_executable(survey_recorder_helper survey_recorder_helper.cpp)
