@@ -3264,6 +3264,10 @@ beste zuerst nummeriert und mindestens 1 m voneinander entfernt; ihnen folgen od
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>N/A</source>
+        <translation>k. A.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::models::FieldStatisticsModel</name>

@@ -3264,6 +3264,10 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m&
         <source>%1: %2</source>
         <translation>%1&#xa0;: %2</translation>
     </message>
+    <message>
+        <source>N/A</source>
+        <translation>N/D</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::models::FieldStatisticsModel</name>

@@ -3264,6 +3264,10 @@ genummerd van best naar minder goed en minstens 1 m uit elkaar; volg ze of niet<
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>N/A</source>
+        <translation>n.v.t.</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::models::FieldStatisticsModel</name>

@@ -77,12 +77,15 @@ QVariant EvaluationModel::data(const QModelIndex& index, int role) const {
       case Min: v = s.min_m; break;
       case Max: v = s.max_m; break;
       case Within1m: v = s.within_1m_pct; break;
-      case RoomCorrect: v = s.room_pct.value_or(kNaN); break;
+      // With the room known every estimate is in the true room: 100 % says nothing, as the
+      // Routes page and the report also say.
+      case RoomCorrect: v = roomKnown_ && roomsAvailable_ ? kNaN : s.room_pct.value_or(kNaN); break;
       default: break;
     }
   }
   switch (role) {
     case Qt::DisplayRole:
+      if (r && index.row() == RoomCorrect && roomKnown_ && roomsAvailable_) return tr("N/A");
       if (!std::isfinite(v)) return QStringLiteral("\u2014");
       return QLocale().toString(v, 'f', index.row() >= Within1m ? 1 : 2);
     case RawValueRole: return v;

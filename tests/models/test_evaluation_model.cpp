@@ -1,5 +1,7 @@
 // EvaluationModel: every cell equals core evaluate_fingerprints on the demo house for the chosen
 // protocol, room knowledge and sigma; the CDF is a proper distribution; settings coalesce.
+#include <cmath>
+
 #include <QAbstractItemModelTester>
 #include <QSignalSpy>
 #include <QtTest>
@@ -81,6 +83,9 @@ class TestEvaluationModel : public QObject {
     const auto hz = coreResult(lodestone::ComponentSet::HZ, lodestone::Protocol::IncludeSelf, true, 1.0);
     QCOMPARE(cell(model, EvaluationModel::Mean, 1), hz.summary.mean_m);
     QCOMPARE(cell(model, EvaluationModel::Min, 1), hz.summary.min_m);
+    // Room known: "Room correct" is N/A (every estimate is in the true room), as Routes and the report say.
+    QCOMPARE(model.index(EvaluationModel::RoomCorrect, 1).data().toString(), QStringLiteral("N/A"));
+    QVERIFY(std::isnan(cell(model, EvaluationModel::RoomCorrect, 1)));
     model.setSigma(-3.0);  // rejected
     QCOMPARE(model.sigma(), 1.0);
   }
