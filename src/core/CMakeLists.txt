@@ -29,6 +29,7 @@ add_library(lodestone_core STATIC
   survey/site_overlap.cpp
   sim/demo_site.cpp
   sim/robot_run.cpp
+  sim/walking_imu.cpp
   motion/odometry.cpp
   text/message.cpp
 )
