@@ -8,7 +8,7 @@ add_executable(bench_ratslam bench_ratslam.cpp)
 target_link_libraries(bench_ratslam PRIVATE lodestone_core lodestone_flags benchmark::benchmark)
 add_executable(bench_protocols bench_protocols.cpp)
 target_link_libraries(bench_protocols PRIVATE lodestone_core lodestone_flags benchmark::benchmark)
-# The live posterior update of the Localize page (issue 7); with the models library when it is built.
+# The live posterior update of the Localize page; with the models library when it is built.
 add_executable(bench_live_update bench_live_update.cpp)
 target_link_libraries(bench_live_update PRIVATE lodestone_core lodestone_flags benchmark::benchmark)
 if(TARGET lodestone_models)

@@ -1,5 +1,5 @@
 // Calibration speed: the full 10-parameter ellipsoid fit with its Levenberg-Marquardt refinement on
-// 1,000 samples (issue 4 target: under 1 ms), with the sphere fit and the whole auto calibration beside it.
+// 1,000 samples (target: under 1 ms), with the sphere fit and the whole auto calibration beside it.
 #include <benchmark/benchmark.h>
 
 #include "calibration/calibrator.h"

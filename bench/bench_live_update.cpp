@@ -1,4 +1,4 @@
-// The Localize page's live update (issue 7): one magnetometer sample located against 10^4 cells
+// The Localize page's live update: one magnetometer sample located against 10^4 cells
 // (Algorithm 1, X'Y'Z', core Localizer, as LiveLocalizationModel::processSample does) and, every
 // second sample, the published frame's k best cells and the posterior image (25 Hz of a 50 Hz
 // stream). Target: under 10 % of one core at 50 Hz, i.e. under 2 ms of CPU per update. The counter

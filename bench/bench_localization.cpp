@@ -1,5 +1,5 @@
 // Localization speed: one query against 10^3..10^5 fingerprints (F and XYZ), and a full
-// leave-one-out evaluation of 10^4. Targets (issue 2): XYZ against 10^4 in <= 30 us, leave-one-out
+// leave-one-out evaluation of 10^4. Targets: XYZ against 10^4 in <= 30 us, leave-one-out
 // of 10^4 in < 1 s on one core. BM_NaiveXyz10k is the baseline measured in the same run: a direct
 // transcription of Algorithm 1 (exp per component, no log domain, no cut-off).
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// Parser throughput: every line protocol on 10^4 realistic lines (target, issue 3: >= 10^6 lines/s
+// Parser throughput: every line protocol on 10^4 realistic lines (target >= 10^6 lines/s
 // on one core), the binary protocols per packet, and baselines measured in the same run: the same
 // lines parsed with std::istringstream + std::getline + std::stod, as a straightforward parser would.
 #include <benchmark/benchmark.h>

@@ -1,4 +1,4 @@
-// RatSLAM speed on issue 6's square-loop stream (laps of 4 x [200 steps at 0.5 m/s, 10 turning steps
+// RatSLAM speed on the square-loop stream (laps of 4 x [200 steps at 0.5 m/s, 10 turning steps
 // of 90 deg at 0.25 m/s], dt 0.2 s, gyro x 1.05, one template id per metre) at 37 x 37 x 36 cells.
 // Target: >= 10,000 pose-cell steps/s (the reference runs ~1,000). Baselines measured in the same
 // run: one step of the dense textbook convolution, and one of OpenRatSLAM's sparse 3-D scatter.

@@ -1,4 +1,4 @@
-// LocalizePage: live localization against the current site's fingerprints (issue 7): a source
+// LocalizePage: live localization against the current site's fingerprints: a source
 // (simulator walking or standing, replay of a walk), the settings, the plan with the posterior.
 #pragma once
 

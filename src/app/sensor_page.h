@@ -1,4 +1,4 @@
-// SensorPage: the first step of the workflow (issue 3): connect a magnetometer, see it stream,
+// SensorPage: the first step of the workflow: connect a magnetometer, see it stream,
 // and check it as the paper's Sec. II-A does. Left: the connect panel, the state (always visible,
 // coloured) with the last error in words, and the statistics (rate, gaps, parse errors by reason).
 // Right: the live view (time series, current values, X'-Y' scatter) over the diagnostics

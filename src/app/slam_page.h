@@ -1,4 +1,4 @@
-// SlamPage: geomagnetic RatSLAM live (issue 6): pick an input (the demo robot, a walk of the
+// SlamPage: geomagnetic RatSLAM live: pick an input (the demo robot, a walk of the
 // current site or a walk CSV, with its odometry source; live sensors are explained as unavailable),
 // run it step by step or timer-driven, and watch the experience map grow beside the odometry-only
 // path (Figure 19), the two matching diagrams (Figure 18), the pose-cell activity and the counters.

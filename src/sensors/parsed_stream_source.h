@@ -1,7 +1,7 @@
 // The base of every byte transport (serial, Bluetooth RFCOMM, BLE UART): a subclass moves bytes in
 // with ingest(); this class owns the protocol parser (chosen by the user or auto-detected from the
 // first lines), emits samples, MotionCal calibration echoes and device events, and keeps the
-// per-source statistics. Transports stay free of parsing, as DESIGN.md asks.
+// per-source statistics. Transports stay free of parsing: one parser per stream, wherever the bytes come from.
 #pragma once
 
 #include <memory>

@@ -15,11 +15,11 @@ function(lodestone_app_test name)
 endfunction()
 
 lodestone_app_test(test_main_window)          # the window, its pages and the scene of the floor plan
-lodestone_app_test(test_sensor_page)          # issue 3: simulator by URI, charts, statistics, diagnostics, 200 Hz
-lodestone_app_test(test_calibration_page)     # issue 4: the wizard through its buttons on a replayed rotation
-lodestone_app_test(test_floor_plan_page)      # issue 5: scale by clicks, rooms, obstacles, undo, heatmap, export
-lodestone_app_test(test_survey_page)          # issue 5: three captures by click, undo, file and heatmap checked
-lodestone_app_test(test_localize_page)        # issue 7: simulator, active sensor and replayed walk localized live
-lodestone_app_test(test_routes_report_pages)  # issue 7: Table XI, routes over the plan, Figure 15, the report
-lodestone_app_test(test_slam_page)            # issue 6: the demo robot and a replayed Kok-Solin walk
-lodestone_app_test(test_translations_gui)     # issue 8: every page in Dutch, numbers in the Dutch locale
+lodestone_app_test(test_sensor_page)          # simulator by URI, charts, statistics, diagnostics, 200 Hz
+lodestone_app_test(test_calibration_page)     # the wizard through its buttons on a replayed rotation
+lodestone_app_test(test_floor_plan_page)      # scale by clicks, rooms, obstacles, undo, heatmap, export
+lodestone_app_test(test_survey_page)          # three captures by click, undo, file and heatmap checked
+lodestone_app_test(test_localize_page)        # simulator, active sensor and replayed walk localized live
+lodestone_app_test(test_routes_report_pages)  # Table XI, routes over the plan, Figure 15, the report
+lodestone_app_test(test_slam_page)            # the demo robot and a replayed Kok-Solin walk
+lodestone_app_test(test_translations_gui)     # every page in Dutch, numbers in the Dutch locale

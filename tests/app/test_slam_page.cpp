@@ -1,4 +1,4 @@
-// The SLAM page offscreen (issue 6): the demo robot run through the buttons, the map view and the
+// The SLAM page offscreen: the demo robot run through the buttons, the map view and the
 // Figure-18 charts fed from the model, a replayed Kok-Solin walk, export; screenshots saved to
 // ${build}/screenshots for review.
 #include <QComboBox>

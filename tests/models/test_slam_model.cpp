@@ -1,4 +1,4 @@
-// SlamModel (issue 6) driven on the demo robot run and on the replayed Kok-Solin `square` walk:
+// SlamModel driven on the demo robot run and on the replayed Kok-Solin `square` walk:
 // counts grow, the experience map equals the core run_ratslam result for the same input (the model
 // adds no maths of its own), the timer runs in batches, reset clears, parameters and export.
 #include <cmath>

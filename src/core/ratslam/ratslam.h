@@ -86,7 +86,7 @@ struct FalseMatchMarks {
   std::vector<char> experience_false;  // the step switched to an experience created > limit away
 };
 
-inline constexpr double kFalseMatchDistanceM = 1.0;  // issue 6: matched places more than 1 m apart
+inline constexpr double kFalseMatchDistanceM = 1.0;  // matched places more than 1 m apart
 
 // `truth` is empty or one optional position per step.
 FalseMatchMarks false_matches(const RatSlam& slam, const std::vector<std::optional<Point2>>& truth,

@@ -1,4 +1,4 @@
-// A wheeled robot driving laps of a scripted route through the demo house (issue 6): magnetometer
+// A wheeled robot driving laps of a scripted route through the demo house: magnetometer
 // readings from the demo field with sensor noise, the true poses, and wheel odometry (v, w) with
 // noise and a gyro scale error, so geomagnetic RatSLAM can be tried and tested with no recording.
 // Everything is deterministic from the seed (SeededGaussian, not std::normal_distribution).
