@@ -4296,6 +4296,30 @@ beste zuerst nummeriert und mindestens 1 m voneinander entfernt; ihnen folgen od
         <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
         <translation>%1 Fingerabdrücke, keine Räume markiert; H und Z sind %2.</translation>
     </message>
+    <message>
+        <source>steps detected on the walk&apos;s accelerometer (PDR)</source>
+        <translation>auf dem Beschleunigungsmesser des Wegs erkannte Schritte (PDR)</translation>
+    </message>
+    <message>
+        <source>simulated from the ground truth with drift (truth-noise)</source>
+        <translation>aus der Referenz mit Drift simuliert (truth-noise)</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Tracking</translation>
+    </message>
+    <message>
+        <source>Dead reckoning</source>
+        <translation>Koppelnavigation</translation>
+    </message>
+    <message>
+        <source>Tracking of route %1: particle filter on the F map (%2) from the true start, odometry %3; %4 lost events; errors every 1 s, beside the odometry alone.</source>
+        <translation>Tracking der Route %1: Partikelfilter auf der F-Karte (%2) ab dem wahren Start, Odometrie %3; %4 Verlustereignisse; Fehler jede 1 s, neben der Odometrie allein.</translation>
+    </message>
+    <message>
+        <source>Route %1 not tracked: %2</source>
+        <translation>Route %1 nicht verfolgt: %2</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::sensors</name>

@@ -4296,6 +4296,30 @@ numérotées de la meilleure à la moins bonne et espacées d&apos;au moins 1 m&
         <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
         <translation>%1 empreintes, aucune pièce marquée&#xa0;; H et Z sont %2.</translation>
     </message>
+    <message>
+        <source>steps detected on the walk&apos;s accelerometer (PDR)</source>
+        <translation>pas détectés sur l&apos;accéléromètre du parcours (PDR)</translation>
+    </message>
+    <message>
+        <source>simulated from the ground truth with drift (truth-noise)</source>
+        <translation>simulée depuis la vérité terrain avec dérive (truth-noise)</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Suivi</translation>
+    </message>
+    <message>
+        <source>Dead reckoning</source>
+        <translation>Navigation à l&apos;estime</translation>
+    </message>
+    <message>
+        <source>Tracking of route %1: particle filter on the F map (%2) from the true start, odometry %3; %4 lost events; errors every 1 s, beside the odometry alone.</source>
+        <translation>Suivi de la route %1&#xa0;: filtre particulaire sur la carte F (%2) depuis le vrai départ, odométrie %3&#xa0;; %4 pertes&#xa0;; erreurs toutes les 1 s, à côté de l&apos;odométrie seule.</translation>
+    </message>
+    <message>
+        <source>Route %1 not tracked: %2</source>
+        <translation>Route %1 non suivie&#xa0;: %2</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::sensors</name>

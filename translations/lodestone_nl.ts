@@ -4296,6 +4296,30 @@ genummerd van best naar minder goed en minstens 1 m uit elkaar; volg ze of niet<
         <source>%1 fingerprints, no rooms marked; H and Z are %2.</source>
         <translation>%1 vingerafdrukken, geen ruimten gemarkeerd; H en Z zijn %2.</translation>
     </message>
+    <message>
+        <source>steps detected on the walk&apos;s accelerometer (PDR)</source>
+        <translation>stappen herkend op de versnellingsmeter van de meetloop (PDR)</translation>
+    </message>
+    <message>
+        <source>simulated from the ground truth with drift (truth-noise)</source>
+        <translation>gesimuleerd uit de grondwaarheid met drift (truth-noise)</translation>
+    </message>
+    <message>
+        <source>Tracking</source>
+        <translation>Tracking</translation>
+    </message>
+    <message>
+        <source>Dead reckoning</source>
+        <translation>Gegist bestek</translation>
+    </message>
+    <message>
+        <source>Tracking of route %1: particle filter on the F map (%2) from the true start, odometry %3; %4 lost events; errors every 1 s, beside the odometry alone.</source>
+        <translation>Tracking van route %1: deeltjesfilter op de F-kaart (%2) vanaf het echte begin, odometrie %3; %4 keer verloren; fouten elke 1 s, naast de odometrie alleen.</translation>
+    </message>
+    <message>
+        <source>Route %1 not tracked: %2</source>
+        <translation>Route %1 niet gevolgd: %2</translation>
+    </message>
 </context>
 <context>
     <name>lodestone::sensors</name>

@@ -124,11 +124,18 @@ int run(const Args& args) {
   const OdometrySource fallback =
       !walk.samples.empty() && 2 * with_accel >= walk.samples.size() ? OdometrySource::Pdr : OdometrySource::TruthNoise;
   const std::string odo_key = args.get_or("odometry", std::string(odometry_source_key(default_odometry_source(walk_path, fallback))));
-  const auto source = odometry_source_from_key(odo_key);
+  auto source = odometry_source_from_key(odo_key);
   if (!source) throw UsageError("--odometry must be columns, pdr or truth-noise");
   OdometryParams op;
   op.seed = opt.filter.seed;
   Odometry odo = walk_odometry(walk_path, walk, *source, op);
+  // By default an accelerometer that shows no step (a device carried still, a simulated walk)
+  // is no odometry: simulate it from the ground truth instead, and say so.
+  if (!args.get("odometry") && *source == OdometrySource::Pdr && odo.steps_detected == 0) {
+    source = OdometrySource::TruthNoise;
+    odo = walk_odometry(walk_path, walk, *source, op);
+    odo.note = "the walk's accelerometer shows no steps; " + odo.note;
+  }
   keep_span(walk, odo, span_option(args, "span"));
 
   const TrackMapInput in = database(args, *db_path);

@@ -262,6 +262,20 @@ void build_report_document(QTextDocument& doc, const EvaluationReport& rep, cons
       const QString groups = QStringLiteral("<tr><th></th><th colspan='3'>%1</th><th colspan='3'>%2</th></tr>")
                                  .arg(esc(tr("Global")), esc(tr("Room known")));
       h += html_table(tr("Table XI. Route estimation, %1.").arg(rsettings), cols, groups);
+      if (r.tracking) {
+        const RouteTracking& t = *r.tracking;
+        const QString odometry = t.odometry == "pdr" ? tr("steps detected on the walk's accelerometer (PDR)")
+                                                     : tr("simulated from the ground truth with drift (truth-noise)");
+        const std::vector<TableCol> tcols = {{tr("Tracking"), &t.tracking, {}, false},
+                                             {tr("Dead reckoning"), &t.dead_reckoning, {}, false}};
+        h += html_table(tr("Tracking of route %1: particle filter on the F map (%2) from the true start, odometry %3; "
+                           "%4 lost events; errors every 1 s, beside the odometry alone.")
+                            .arg(route, qs(t.map), odometry)
+                            .arg(t.lost_events),
+                        tcols);
+      } else if (!r.tracking_note.empty()) {
+        h += QStringLiteral("<p class='note'>%1</p>").arg(esc(tr("Route %1 not tracked: %2").arg(route, qs(r.tracking_note))));
+      }
       h += img(doc, QStringLiteral("route-cdf-%1").arg(fig), route_cdf_figure(s, r, tr("CDF of the route error, %1").arg(route)), 520);
       h += QStringLiteral("<p class='cap'>%1</p>")
                .arg(esc(tr("Figure %1. Cumulative distribution of the route error; solid global, dashed room known; %2.")

@@ -157,6 +157,19 @@ TEST(CliReport, PdfHasTheNumbersOfEvaluateAndLocalize) {
   expect_table(text, "Table X. House", x);
   expect_table(text, "Table XI. Route estimation, route Demo walk 1", xi);
 
+  // The tracking table beside Table XI: its first column is what `track` says of the same walk
+  // (the demo walk's accelerometer shows no steps, so both simulate the odometry from its truth).
+  const JsonValue tj = lodestone::parse_json(
+      cli("track " + project() + " --db " + project() + " --site House --walk-name 'Demo walk 1' --json").out, "track");
+  EXPECT_EQ(*tj.find("odometry")->string(), "truth-noise");
+  const std::string anchor = "Tracking of route Demo walk 1";
+  const std::vector<std::string> mean = row_after(text, anchor, "mean [m]");
+  ASSERT_EQ(mean.size(), 2u) << text.substr(text.find(anchor) == std::string::npos ? 0 : text.find(anchor), 800);
+  EXPECT_EQ(mean[0], fmt(num(tj, "mean_m"), 2));
+  EXPECT_EQ(row_after(text, anchor, "median [m]").at(0), fmt(num(tj, "median_m"), 2));
+  EXPECT_EQ(mean[1], fmt(num(tj, "odometry_mean_m"), 2));
+  EXPECT_LT(num(tj, "mean_m"), 1.0);
+
   // The CSV holds the unrounded values: Table IX's X'Y'Z' mean equals evaluate's to the last digit.
   std::ifstream cin(csv);
   std::string line, found;

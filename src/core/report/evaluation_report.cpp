@@ -1,8 +1,12 @@
 // Building the report: Tables IX and X per site, Table XI and the route profile per walk.
 #include "report/evaluation_report.h"
 
+#include <memory>
 #include <set>
 #include <stdexcept>
+
+#include "tracking/track_run.h"
+#include "tracking/tracking_map.h"
 
 namespace lodestone {
 
@@ -34,6 +38,33 @@ FeasibilityTable feasibility(const FingerprintDb& db, const ReportSettings& s, b
       t.errors[i] = e.what();
     }
   }
+  return t;
+}
+
+// The walk's own odometry when its IMU shows steps, else odometry simulated from its ground truth
+// (labelled so; the same choice as `lodestone-cli track` without --odometry).
+RouteTracking track_route(const Walk& walk, const TrackingMap& map) {
+  Odometry odo;
+  std::string source = "truth-noise";
+  std::size_t with_accel = 0;
+  for (const RawSample& s : walk.samples) with_accel += s.accel ? 1 : 0;
+  if (!walk.samples.empty() && 2 * with_accel >= walk.samples.size()) {
+    try {
+      odo = pdr_odometry(walk, OdometryParams{});
+      if (odo.steps_detected > 0) source = "pdr";
+    } catch (const std::invalid_argument&) {
+      // no heading: simulated odometry below
+    }
+  }
+  if (source != "pdr") odo = truth_noise_odometry(walk, OdometryParams{});
+  const TrackResult r = track_walk(walk, odo, map, TrackOptions{});
+  RouteTracking t;
+  t.tracking.summary = r.summary;
+  t.dead_reckoning.summary = r.dead_reckoning;
+  t.odometry = source;
+  t.map = map.description;
+  t.lost_events = r.lost_events;
+  t.converged_s = r.converged_s;
   return t;
 }
 
@@ -82,6 +113,19 @@ EvaluationReport build_evaluation_report(const Project& project, const ReportSet
       done += 3;
     }
     if (settings.routes) {
+      // One F map for the tracking of every walk of the site.
+      std::unique_ptr<TrackingMap> map;
+      std::string map_error;
+      if (settings.tracking && !sd.walks.empty()) {
+        try {
+          TrackMapInput in;
+          in.site = sd.site;
+          in.fingerprints = sd.fingerprints;
+          map = std::make_unique<TrackingMap>(build_tracking_map(in, TrackMapKind::Gp, {Component::F}));
+        } catch (const std::exception& e) {
+          map_error = std::string("no tracking map: ") + e.what();
+        }
+      }
       for (const Walk& w : sd.walks) {
         step("route " + w.name);
         RouteTableOptions ro;
@@ -91,7 +135,15 @@ EvaluationReport build_evaluation_report(const Project& project, const ReportSet
         RouteProfileOptions po;
         po.max_distance_m = sd.site.grid_cell_m > 0 ? sd.site.grid_cell_m : 1.0;
         po.every_s = settings.route_every_s;
-        sr.routes.push_back({evaluate_route_table(db, w, sd.site, ro), route_profile(db, w, po)});
+        RouteReport rr{evaluate_route_table(db, w, sd.site, ro), route_profile(db, w, po), std::nullopt, map_error};
+        if (map) {
+          try {
+            rr.tracking = track_route(w, *map);
+          } catch (const std::exception& e) {
+            rr.tracking_note = e.what();
+          }
+        }
+        sr.routes.push_back(std::move(rr));
       }
     }
     rep.sites.push_back(std::move(sr));

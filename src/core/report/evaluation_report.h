@@ -1,6 +1,7 @@
 // The evaluation report's content as data, computed once and rendered by any front end (the PDF
 // and the Report page in Qt, CSV here): per site the paper's Table IX (room unknown) and Table X
-// (room known) with their error CDFs, and per walk of the site Table XI with the Figure 15 profile.
+// (room known) with their error CDFs, and per walk of the site Table XI with the Figure 15 profile
+// and the walk tracked by the particle filter beside dead reckoning.
 // Every number a renderer prints comes from these structs, so the PDF and the CLI cannot disagree.
 #pragma once
 
@@ -23,6 +24,7 @@ struct ReportSettings {
   double route_every_s = 0.0;                            // 0: every route sample
   std::optional<std::string> site;                       // only this site (all sites with fingerprints otherwise)
   bool routes = true;                                    // evaluate the sites' walks as routes (Table XI)
+  bool tracking = true;                                  // and track them with the particle filter
 };
 
 // Table IX or X of one site: one column per component set, a result or why there is none.
@@ -32,9 +34,23 @@ struct FeasibilityTable {
   std::array<std::string, 3> errors;
 };
 
+// A walk followed by the particle filter (core/tracking) on the site's F map from its
+// fingerprints, from the walk's true start, scored every second beside dead reckoning alone on the
+// same epochs. Only the summaries of the two results are set.
+struct RouteTracking {
+  EvaluationResult tracking;
+  EvaluationResult dead_reckoning;
+  std::string odometry;       // "pdr" (the walk's IMU) or "truth-noise" (simulated from its ground truth)
+  std::string map;            // the map's description
+  int lost_events = 0;
+  std::optional<double> converged_s;
+};
+
 struct RouteReport {
   RouteTable table;      // Table XI
   RouteProfile profile;  // Figure 15
+  std::optional<RouteTracking> tracking;
+  std::string tracking_note;  // why there is no tracking
 };
 
 struct SiteReport {
