@@ -17,8 +17,9 @@ struct CliRun {
   std::string out;  // stdout and stderr together
 };
 
-inline CliRun run_cli(const std::string& args) {
-  const std::string cmd = std::string(LODESTONE_CLI) + " " + args + " 2>&1";
+// Any shell command line (stderr merged), for the other tools a test reads the CLI's files with.
+inline CliRun run_shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   CliRun r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -29,6 +30,8 @@ inline CliRun run_cli(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline CliRun run_cli(const std::string& args) { return run_shell(std::string(LODESTONE_CLI) + " " + args); }
 
 inline const std::filesystem::path& cli_work_dir() {
   static const std::filesystem::path dir = [] {

@@ -21,20 +21,9 @@ namespace fs = std::filesystem;
 using lodestone::test::CliRun;
 using lodestone::test::cli_work_dir;
 using lodestone::test::run_cli;
+using lodestone::test::run_shell;
 
 namespace {
-
-CliRun run_shell(const std::string& cmd) {
-  CliRun r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf{};
-  size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.out.append(buf.data(), n);
-  const int status = pclose(p);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
 
 bool have_ogrinfo() { return run_shell("command -v ogrinfo").exit_code == 0; }
 
