@@ -32,17 +32,24 @@ std::pair<double, double> span_option(const Args& args, const std::string& name)
   return *ab;
 }
 
+std::vector<size_t> span_indices(const Walk& w, std::pair<double, double> span) {
+  std::vector<size_t> out;
+  const double t0 = w.samples.empty() ? 0 : w.samples.front().t, dur = w.duration();
+  for (size_t i = 0; i < w.samples.size(); ++i) {
+    const double f = dur > 0 ? (w.samples[i].t - t0) / dur : 0;
+    if (f < span.first || (span.second >= 1 ? f > 1 : f >= span.second)) continue;
+    out.push_back(i);
+  }
+  return out;
+}
+
 Walk walk_span(const Walk& w, std::pair<double, double> span) {
   if (span.first <= 0 && span.second >= 1) return w;
   Walk out = w;
   out.samples.clear();
   out.poses.clear();
   out.rooms.clear();
-  const double t0 = w.samples.empty() ? 0 : w.samples.front().t, dur = w.duration();
-  for (size_t i = 0; i < w.samples.size(); ++i) {
-    const double f = dur > 0 ? (w.samples[i].t - t0) / dur : 0;
-    const bool last = span.second >= 1;
-    if (f < span.first || (last ? f > 1 : f >= span.second)) continue;
+  for (size_t i : span_indices(w, span)) {
     out.samples.push_back(w.samples[i]);
     if (!w.poses.empty()) out.poses.push_back(w.poses[i]);
     if (!w.rooms.empty()) out.rooms.push_back(w.rooms[i]);

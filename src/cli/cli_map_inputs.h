@@ -5,6 +5,7 @@
 
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "cli_args.h"
 #include "gpmap/gp_model.h"
@@ -22,6 +23,8 @@ std::string map_component_name(Component c);
 
 // --NAME A:B as fractions of a walk's duration, 0 <= A < B <= 1 (default 0:1).
 std::pair<double, double> span_option(const Args& args, const std::string& name);
+// Indices of the samples between fractions a and b of a walk's duration (b = 1 keeps the last).
+std::vector<std::size_t> span_indices(const Walk& w, std::pair<double, double> span);
 // The part of a walk between fractions a and b of its duration.
 Walk walk_span(const Walk& w, std::pair<double, double> span);
 

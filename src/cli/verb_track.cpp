@@ -34,24 +34,13 @@ std::uint64_t seed_option(const Args& args) {
   return static_cast<std::uint64_t>(n);
 }
 
-// The samples of `w` (and their odometry steps) within fractions [a, b] of its duration, the rule
-// of cli_map_inputs walk_span; the first kept step carries no motion (the start).
+// The samples of `w` (and their odometry steps) within fractions [a, b] of its duration, as
+// walk_span keeps them; the first kept step carries no motion (the start).
 void keep_span(Walk& w, Odometry& odo, std::pair<double, double> span) {
   if (span.first <= 0 && span.second >= 1) return;
-  const double t0 = w.samples.empty() ? 0 : w.samples.front().t, dur = w.duration();
-  Walk out = w;
-  out.samples.clear();
-  out.poses.clear();
-  out.rooms.clear();
   std::vector<OdometryStep> steps;
-  for (std::size_t i = 0; i < w.samples.size(); ++i) {
-    const double f = dur > 0 ? (w.samples[i].t - t0) / dur : 0;
-    if (f < span.first || (span.second >= 1 ? f > 1 : f >= span.second)) continue;
-    out.samples.push_back(w.samples[i]);
-    if (!w.poses.empty()) out.poses.push_back(w.poses[i]);
-    if (!w.rooms.empty()) out.rooms.push_back(w.rooms[i]);
-    steps.push_back(steps.empty() ? OdometryStep{} : odo.steps[i]);
-  }
+  for (std::size_t i : span_indices(w, span)) steps.push_back(steps.empty() ? OdometryStep{} : odo.steps[i]);
+  Walk out = walk_span(w, span);
   if (out.samples.empty()) throw UsageError("--span keeps no reading of the walk");
   w = std::move(out);
   odo.steps = std::move(steps);
